@@ -1,0 +1,46 @@
+cmake_minimum_required(VERSION 3.25)
+project(starling VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(STARLING_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(STARLING_BUILD_RENDER "Build the OSMesa off-screen renderer" ON)
+option(STARLING_WERROR "Treat warnings in Starling's own code as errors" ON)
+option(STARLING_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+
+find_package(PkgConfig REQUIRED)
+# Double-precision Bullet: the .pc file adds -DBT_USE_DOUBLE_PRECISION, which must match the library.
+pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(TBB REQUIRED)
+pkg_check_modules(MUPARSER REQUIRED IMPORTED_TARGET muparser)
+
+# Determinism: no FMA contraction, no fast-math, no -march=native (docs/MODEL.md, "Determinism").
+add_library(starling_flags INTERFACE)
+target_compile_options(starling_flags INTERFACE -ffp-contract=off -Wall -Wextra -Wpedantic
+  $<$<BOOL:${STARLING_WERROR}>:-Werror>)
+if(STARLING_SANITIZE)
+  target_compile_options(starling_flags INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
+    -fno-sanitize-recover=undefined)
+  target_link_options(starling_flags INTERFACE -fsanitize=address,undefined)
+endif()
+
+add_subdirectory(src)          # starling_core: the simulation library
+if(STARLING_BUILD_RENDER)
+  add_subdirectory(render)     # starling_render: OSMesa off-screen renderer
+endif()
+add_subdirectory(src/cli)      # the `starling` executable
+
+if(STARLING_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,24 @@
+#pragma once
+// Error types. User mistakes (bad scenario, bad flag) throw InputError and the
+// CLI exits with code 2; numerical faults during a run throw SimulationFault
+// (exit 3). Programming errors are asserts, not exceptions.
+
+#include <stdexcept>
+#include <string>
+
+namespace starling {
+
+/// A problem with something the user gave us: scenario file, override, flag.
+/// what() is the full message, already formatted as `file:line:col: key.path: ...`.
+class InputError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// A non-finite state or command during stepping. Names the UAV, time and quantity.
+class SimulationFault : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+}  // namespace starling

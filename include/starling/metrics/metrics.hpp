@@ -1,0 +1,50 @@
+#pragma once
+// Swarm metrics of docs/MODEL.md §6, from ground truth. Only the metrics and
+// the world see ground truth; controllers never do.
+
+#include <span>
+#include <vector>
+
+#include "starling/control/controller.hpp"
+#include "starling/vehicle/fixed_wing.hpp"
+#include "starling/world/collision_world.hpp"
+#include "starling/world/obstacle_spec.hpp"
+
+namespace starling {
+
+/// Metrics of one instant.
+struct Metrics {
+  double t = 0.0;                       ///< s
+  double order = 1.0;                   ///< Phi, eq. (26); 1 for a single UAV
+  double safety = 1.0;                  ///< Phi_s = 1 - (UAVs touching an obstacle zone) / n, eq. (27)
+  double tracking_error = 0.0;          ///< m, |mean q - q_L|, eq. (28)
+  double altitude_error = 0.0;          ///< m, mean h - h_L (signed), eq. (29)
+  double min_obstacle_clearance = 0.0;  ///< m, min over UAVs and obstacles of centre-to-surface distance (<0 inside); +inf without obstacles
+  double min_uav_distance = 0.0;        ///< m, min centre distance of two UAVs; +inf if none within comm range
+  int obstacle_contacts = 0;            ///< (UAV, obstacle zone) pairs in contact (Bullet)
+  int uav_contacts = 0;                 ///< UAV-UAV body pairs in contact (Bullet)
+  int virtual_zone_uavs = 0;            ///< UAVs closer than virtual_zone_clearance to an obstacle surface
+  int evading = 0;                      ///< UAVs in the evasion pattern
+  int following = 0;                    ///< UAVs in the local-following pattern
+};
+
+/// Order parameter Phi (eq. 26) of 3-D velocities, in O(n):
+/// sum_{i != j} u_i . u_j = |sum u|^2 - n for unit vectors u.
+double order_parameter(std::span<const Vec3> velocities);
+
+struct MetricsInput {
+  double t = 0.0;
+  std::span<const UavState> uavs;
+  std::span<const Mode> modes;
+  Vec3 leader_position = Vec3::Zero();
+  std::span<const ObstacleSpec> obstacles;
+  const ContactReport* contacts = nullptr;
+  double min_uav_distance = 0.0;        ///< from the shared neighbour grid
+  double virtual_zone_clearance = 5.0;  ///< m
+};
+
+/// Computes the metrics of one instant; `per_obstacle_clearance` receives,
+/// for each obstacle, the smallest centre-to-surface distance of any UAV.
+Metrics compute_metrics(const MetricsInput& in, std::vector<double>& per_obstacle_clearance);
+
+}  // namespace starling

@@ -1,0 +1,42 @@
+#pragma once
+// Writes a run's recorded files (docs/FORMATS.md): trajectory.csv, leader.csv,
+// obstacles.csv and metrics.csv sample by sample; summary.json, timing.json
+// and scenario.yaml at the end. Every file is written atomically.
+
+#include <filesystem>
+#include <memory>
+
+#include <nlohmann/json.hpp>
+
+#include "starling/record/atomic_file.hpp"
+#include "starling/sim/simulation.hpp"
+
+namespace starling {
+
+/// Column headers, also used by tests and the docs.
+inline constexpr const char* kTrajectoryHeader = "t,id,x,y,h,psi,V,hdot,mode";
+inline constexpr const char* kLeaderHeader = "t,x,y,h,vx,vy,vh";
+inline constexpr const char* kObstaclesHeader = "t,id,shape,x,y,h,radius,min_clearance";
+inline constexpr const char* kMetricsHeader =
+    "t,order,safety,tracking_error,altitude_error,min_obstacle_clearance,min_uav_distance,obstacle_contacts,"
+    "uav_contacts,virtual_zone_uavs,evading,following";
+
+class RunRecorder {
+ public:
+  /// Opens the partial files in `dir` (which must exist).
+  RunRecorder(const std::filesystem::path& dir, const Scenario& scenario);
+  /// Appends one sample of the simulation's current state.
+  void record(const Simulation& sim);
+  /// Writes summary.json, timing.json and scenario.yaml and moves every file into place.
+  void finish(const nlohmann::ordered_json& summary, const nlohmann::ordered_json& timing);
+
+  static std::string trajectory_rows(const Simulation& sim);
+
+ private:
+  std::filesystem::path dir_;
+  const Scenario& scenario_;
+  AtomicFile trajectory_, leader_, obstacles_, metrics_;
+  std::string line_;
+};
+
+}  // namespace starling

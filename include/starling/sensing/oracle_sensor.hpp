@@ -1,0 +1,19 @@
+#pragma once
+// The oracle sensor: the same estimate structure as the ray-cast perception,
+// built from ground truth. For comparison runs and tests only.
+
+#include <span>
+#include <vector>
+
+#include "starling/sensing/obstacle_estimate.hpp"
+#include "starling/world/obstacle_spec.hpp"
+
+namespace starling {
+
+/// Every obstacle whose surface is within `range` of `position` and that has
+/// a cross-section at the UAV's altitude, with its true centre, cross-section
+/// radius and horizontal velocity at time t. Sorted by obstacle index.
+void oracle_estimates(std::span<const ObstacleSpec> obstacles, double t, const Vec3& position, double range,
+                      std::vector<ObstacleEstimate>& out);
+
+}  // namespace starling

@@ -1,0 +1,103 @@
+#pragma once
+// One simulation run: the scenario (model, immutable), the state, and the
+// fixed step pipeline (docs/MODEL.md §2.6, STYLE "fixed, named step pipeline"):
+//
+//   sense -> communicate -> decide -> integrate -> advance leader/obstacles
+//   -> sync Bullet -> contact checks -> metrics
+//
+// Every UAV decides from the same snapshot; phases run in parallel over UAVs
+// with each UAV writing only its own slot, so results never depend on the
+// thread count.
+
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <vector>
+
+#include "starling/control/controller.hpp"
+#include "starling/leader/virtual_leader.hpp"
+#include "starling/metrics/metrics.hpp"
+#include "starling/scenario/scenario.hpp"
+#include "starling/sensing/perception.hpp"
+#include "starling/sensing/range_sensor.hpp"
+#include "starling/sim/neighbour_grid.hpp"
+#include "starling/vehicle/fixed_wing.hpp"
+#include "starling/world/collision_world.hpp"
+
+namespace starling {
+
+/// Counts of limit activations over the run (diagnostics in summary.json).
+struct LimitCounts {
+  std::int64_t turn_rate = 0;
+  std::int64_t speed = 0;
+  std::int64_t climb = 0;
+};
+
+class Simulation {
+ public:
+  /// Builds the world and draws the initial state. `threads` <= 0 means all cores.
+  explicit Simulation(const Scenario& scenario, int threads = 1);
+  ~Simulation();
+
+  /// Advances one step of dt. Throws SimulationFault if a state or command
+  /// becomes non-finite; the state is then left at the last good step.
+  void step();
+
+  const Scenario& scenario() const { return scenario_; }
+  std::int64_t step_index() const { return step_; }
+  /// Simulated time, step * dt (never accumulated).
+  double time() const { return static_cast<double>(step_) * scenario_.dt; }
+  std::span<const UavState> uavs() const { return uavs_; }
+  std::span<const Mode> modes() const { return modes_; }
+  const LeaderReference& leader() const { return leader_.reference(); }
+  /// Metrics of the current state; per-obstacle minimum clearances beside them.
+  const Metrics& metrics() const { return metrics_; }
+  std::span<const double> obstacle_clearances() const { return obstacle_clearance_; }
+  /// Per UAV: 1 if Bullet found its body touching an obstacle's safety zone now.
+  std::span<const std::uint8_t> in_zone() const { return contacts_.in_zone; }
+  const LimitCounts& limit_counts() const { return limits_; }
+
+  /// Keeps the full ray fan of one UAV after each reading (for the renderer's overlay).
+  void watch_rays(int uav) { watched_uav_ = uav; }
+  std::span<const RayReading> watched_rays() const { return watched_rays_; }
+  /// The obstacle estimates UAV i decided with at the last step.
+  std::span<const ObstacleEstimate> estimates(int uav) const;
+
+ private:
+  bool sensor_due(std::int64_t k) const;
+  void sense();
+  void communicate();
+  void decide_and_integrate();
+  void evaluate();
+
+  Scenario scenario_;
+  std::int64_t step_ = 0;
+  std::vector<UavState> uavs_;
+  std::vector<Mode> modes_;
+  VirtualLeader leader_;
+  CollisionWorld world_;
+  RangeSensor sensor_;
+  std::vector<Perception> perception_;
+  std::unique_ptr<Controller> controller_;
+  NeighbourGrid grid_;
+
+  // Per-UAV buffers of the current step (each written only by its UAV's task).
+  std::vector<Vec3> positions_;
+  std::vector<std::vector<ObstacleEstimate>> estimates_;
+  std::vector<std::vector<NeighbourBroadcast>> inbox_;
+  std::vector<UavState> next_;
+  std::vector<Mode> next_modes_;
+  std::vector<LimitHits> hits_;
+
+  ContactReport contacts_;
+  Metrics metrics_;
+  std::vector<double> obstacle_clearance_;
+  LimitCounts limits_;
+  int watched_uav_ = -1;
+  std::vector<RayReading> watched_rays_;
+
+  struct Parallel;
+  std::unique_ptr<Parallel> parallel_;
+};
+
+}  // namespace starling

@@ -1,0 +1,64 @@
+#pragma once
+// The Bullet collision world (docs/MODEL.md Decision 8): every obstacle and
+// every UAV body lives in one btCollisionWorld with a DBVT broadphase. This is
+// the only interface to Bullet; no other module includes Bullet headers.
+//
+// Objects per obstacle: the physical shape (target of range-sensor rays) and
+// its safety zone (the shape inflated by the scenario's safety_margin), which
+// UAV bodies are contact-tested against. UAV bodies are spheres.
+
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <vector>
+
+#include "starling/common/math.hpp"
+#include "starling/world/obstacle_spec.hpp"
+
+namespace starling {
+
+struct RayHit {
+  bool hit = false;
+  double distance = 0.0;         ///< m from the ray origin
+  Vec3 point = Vec3::Zero();     ///< m, world frame
+  int obstacle = -1;             ///< index into the scenario's obstacle list
+};
+
+/// Contacts found by Bullet's narrowphase in one step.
+struct ContactReport {
+  int obstacle_pairs = 0;            ///< (UAV, obstacle zone) pairs in penetration
+  int uav_pairs = 0;                 ///< UAV-UAV body pairs in penetration
+  std::vector<std::uint8_t> in_zone; ///< per UAV: 1 if its body touches any obstacle zone
+};
+
+class CollisionWorld {
+ public:
+  CollisionWorld(const std::vector<ObstacleSpec>& obstacles, int uav_count, double body_radius,
+                 double safety_margin);
+  ~CollisionWorld();
+  CollisionWorld(const CollisionWorld&) = delete;
+  CollisionWorld& operator=(const CollisionWorld&) = delete;
+
+  /// Places every obstacle where its scripted path puts it at time t (s),
+  /// syncs the UAV bodies from the kinematic state, and refreshes the broadphase.
+  void sync(double t, std::span<const Vec3> uav_positions);
+
+  /// Obstacles whose bounding box intersects the cube of half-size `radius`
+  /// around p (broadphase query), sorted by index. Thread-safe (read-only).
+  void obstacles_near(const Vec3& p, double radius, std::vector<int>& out) const;
+
+  /// Nearest hit of the segment from -> to against the given obstacles only
+  /// (Bullet's rayTestSingle per candidate). Thread-safe (read-only).
+  RayHit cast_ray(const Vec3& from, const Vec3& to, std::span<const int> candidates) const;
+
+  /// Runs the broadphase and narrowphase and counts penetrating contacts.
+  ContactReport check_contacts();
+
+  int obstacle_count() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace starling

@@ -1,0 +1,101 @@
+#include "starling/record/run_recorder.hpp"
+
+#include "starling/common/number_format.hpp"
+#include "starling/scenario/load_scenario.hpp"
+
+namespace starling {
+
+namespace {
+
+void field(std::string& line, double v) {
+  line += ',';
+  append_double(line, v);  // +inf prints as "inf"
+}
+
+}  // namespace
+
+RunRecorder::RunRecorder(const std::filesystem::path& dir, const Scenario& scenario)
+    : dir_(dir),
+      scenario_(scenario),
+      trajectory_(dir / "trajectory.csv"),
+      leader_(dir / "leader.csv"),
+      obstacles_(dir / "obstacles.csv"),
+      metrics_(dir / "metrics.csv") {
+  trajectory_.write(std::string(kTrajectoryHeader) + "\n");
+  leader_.write(std::string(kLeaderHeader) + "\n");
+  obstacles_.write(std::string(kObstaclesHeader) + "\n");
+  metrics_.write(std::string(kMetricsHeader) + "\n");
+}
+
+std::string RunRecorder::trajectory_rows(const Simulation& sim) {
+  std::string out;
+  const auto uavs = sim.uavs();
+  const auto modes = sim.modes();
+  for (std::size_t i = 0; i < uavs.size(); ++i) {
+    const UavState& u = uavs[i];
+    append_double(out, sim.time());
+    out += ',' + std::to_string(i);
+    field(out, u.position.x());
+    field(out, u.position.y());
+    field(out, u.position.z());
+    field(out, wrap_angle(u.psi));
+    field(out, u.V);
+    field(out, u.hdot);
+    out += ',';
+    out += kModeNames[static_cast<std::size_t>(modes[i])];
+    out += '\n';
+  }
+  return out;
+}
+
+void RunRecorder::record(const Simulation& sim) {
+  const double t = sim.time();
+  trajectory_.write(trajectory_rows(sim));
+
+  line_.clear();
+  append_double(line_, t);
+  const LeaderReference& l = sim.leader();
+  for (int k = 0; k < 3; ++k) field(line_, l.q[k]);
+  for (int k = 0; k < 3; ++k) field(line_, l.p[k]);
+  line_ += '\n';
+  leader_.write(line_);
+
+  line_.clear();
+  const auto clearances = sim.obstacle_clearances();
+  for (std::size_t k = 0; k < scenario_.obstacles.size(); ++k) {
+    const ObstacleSpec& o = scenario_.obstacles[k];
+    const Vec3 c = o.center_at(t);
+    append_double(line_, t);
+    line_ += ',' + std::to_string(k) + ',';
+    line_ += kShapeNames[static_cast<std::size_t>(o.shape)];
+    for (int d = 0; d < 3; ++d) field(line_, c[d]);
+    // Boxes have no radius; their circumscribed horizontal radius is written.
+    field(line_, o.shape == ShapeType::box ? 0.5 * std::hypot(o.size.x(), o.size.y()) : o.radius);
+    field(line_, clearances[k]);
+    line_ += '\n';
+  }
+  obstacles_.write(line_);
+
+  const Metrics& m = sim.metrics();
+  line_.clear();
+  append_double(line_, t);
+  for (double v : {m.order, m.safety, m.tracking_error, m.altitude_error, m.min_obstacle_clearance, m.min_uav_distance})
+    field(line_, v);
+  for (int v : {m.obstacle_contacts, m.uav_contacts, m.virtual_zone_uavs, m.evading, m.following})
+    line_ += ',' + std::to_string(v);
+  line_ += '\n';
+  metrics_.write(line_);
+}
+
+void RunRecorder::finish(const nlohmann::ordered_json& summary, const nlohmann::ordered_json& timing) {
+  trajectory_.commit();
+  leader_.commit();
+  obstacles_.commit();
+  metrics_.commit();
+  write_file_atomically(dir_ / "scenario.yaml", scenario_to_yaml(scenario_));
+  write_file_atomically(dir_ / "timing.json", timing.dump(2) + "\n");
+  // summary.json last: its presence with "complete": true means the run finished.
+  write_file_atomically(dir_ / "summary.json", summary.dump(2) + "\n");
+}
+
+}  // namespace starling

@@ -1,0 +1,27 @@
+#include "starling/sensing/oracle_sensor.hpp"
+
+#include <cmath>
+
+namespace starling {
+
+void oracle_estimates(std::span<const ObstacleSpec> obstacles, double t, const Vec3& position, double range,
+                      std::vector<ObstacleEstimate>& out) {
+  out.clear();
+  for (std::size_t k = 0; k < obstacles.size(); ++k) {
+    const ObstacleSpec& o = obstacles[k];
+    if (o.signed_distance(position, t) > range) continue;
+    const double r = o.cross_section_radius(position.z(), t);
+    if (r <= 0.0) continue;
+    ObstacleEstimate e;
+    e.track_id = static_cast<int>(k);
+    e.center = horizontal(o.center_at(t));
+    e.radius = r;
+    e.velocity = horizontal(o.velocity_at(t));
+    const Vec2 d = e.center - horizontal(position);
+    e.distance = d.norm();
+    e.bearing = std::atan2(d.y(), d.x());
+    out.push_back(e);
+  }
+}
+
+}  // namespace starling

@@ -1,0 +1,127 @@
+#include "starling/sim/run_scenario.hpp"
+
+#include <chrono>
+#include <cstdio>
+
+#include "starling/common/errors.hpp"
+#include "starling/metrics/summary.hpp"
+#include "starling/record/run_recorder.hpp"
+#include "starling/sim/simulation.hpp"
+
+namespace starling {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+class Progress {
+ public:
+  Progress(const Scenario& s, bool quiet) : scenario_(s), quiet_(quiet), start_(Clock::now()), last_(start_) {}
+  void update(double t, bool force = false) {
+    if (quiet_) return;
+    const auto now = Clock::now();
+    const double elapsed = std::chrono::duration<double>(now - start_).count();
+    // Only runs longer than a second get a progress line, refreshed twice a second.
+    if (!force && (elapsed < 1.0 || std::chrono::duration<double>(now - last_).count() < 0.5)) return;
+    if (force && !shown_) return;
+    last_ = now;
+    shown_ = true;
+    const double rtf = elapsed > 0 ? t / elapsed : 0.0;
+    const double eta = rtf > 0 ? (scenario_.duration - t) / rtf : 0.0;
+    std::fprintf(stderr, "\r%s: t = %.1f / %.1f s (%3.0f%%), %.0fx real time, %.0f s left   ", scenario_.name.c_str(),
+                 t, scenario_.duration, 100.0 * t / scenario_.duration, rtf, eta);
+    if (force) std::fprintf(stderr, "\n");
+    std::fflush(stderr);
+  }
+
+ private:
+  const Scenario& scenario_;
+  bool quiet_;
+  bool shown_ = false;
+  Clock::time_point start_, last_;
+};
+
+nlohmann::ordered_json make_summary(const Scenario& s, const Simulation& sim, const MetricsSummary& stats,
+                                    const RunResult& r) {
+  nlohmann::ordered_json j;
+  j["format_version"] = 1;
+  j["scenario"] = s.name;
+  j["controller"] = std::string(s.controller.type());
+  j["profile"] = s.controller.profile;
+  j["sensor"] = std::string(kSensorTypeNames[static_cast<std::size_t>(s.sensor.type)]);
+  j["seed"] = s.seed;
+  j["uav_count"] = s.swarm.count;
+  j["obstacle_count"] = s.obstacles.size();
+  j["dt"] = s.dt;
+  j["steps"] = r.steps;
+  j["simulated_seconds"] = r.time_reached;
+  j["complete"] = r.status == RunStatus::complete;
+  j["status"] = r.status == RunStatus::complete ? "complete" : r.status == RunStatus::interrupted ? "interrupted" : "fault";
+  if (!r.message.empty()) j["message"] = r.message;
+  nlohmann::ordered_json metrics = stats.to_json();
+  for (auto& [k, v] : metrics.items()) j[k] = v;
+  const LimitCounts& lim = sim.limit_counts();
+  j["limit_hits"] = {{"turn_rate", lim.turn_rate}, {"speed", lim.speed}, {"climb_rate", lim.climb}};
+  return j;
+}
+
+}  // namespace
+
+void prepare_output_dir(const std::filesystem::path& dir, bool force) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (fs::exists(dir, ec)) {
+    if (!fs::is_directory(dir, ec)) throw InputError(dir.string() + ": exists and is not a directory");
+    if (!fs::is_empty(dir, ec) && !force)
+      throw InputError(dir.string() + ": output directory exists and is not empty; pass --force to overwrite "
+                       "its run files, or choose another --out");
+  } else {
+    fs::create_directories(dir, ec);
+    if (ec) throw InputError(dir.string() + ": cannot create output directory: " + ec.message());
+  }
+}
+
+RunResult run_scenario(const Scenario& scenario, const RunOptions& options) {
+  prepare_output_dir(options.out_dir, options.force);
+  const auto start = Clock::now();
+  Simulation sim(scenario, options.threads);
+  RunRecorder recorder(options.out_dir, scenario);
+  MetricsSummary stats;
+  Progress progress(scenario, options.quiet);
+  RunResult result;
+
+  auto observe = [&] {
+    stats.add(sim.metrics(), sim.in_zone());
+    if (sim.step_index() % scenario.record_every == 0) recorder.record(sim);
+    if (options.on_step) options.on_step(sim);
+  };
+  observe();
+  const std::int64_t steps = scenario.step_count();
+  try {
+    while (sim.step_index() < steps) {
+      if (options.stop && options.stop->load()) {
+        result.status = RunStatus::interrupted;
+        result.message = "interrupted at t = " + std::to_string(sim.time()) + " s";
+        break;
+      }
+      sim.step();
+      observe();
+      progress.update(sim.time());
+    }
+  } catch (const SimulationFault& fault) {
+    result.status = RunStatus::fault;
+    result.message = fault.what();
+  }
+  progress.update(sim.time(), true);
+  result.steps = sim.step_index();
+  result.time_reached = sim.time();
+  result.wall_seconds = std::chrono::duration<double>(Clock::now() - start).count();
+  nlohmann::ordered_json timing = {{"wall_seconds", result.wall_seconds},
+                                   {"real_time_factor", result.wall_seconds > 0 ? result.time_reached / result.wall_seconds : 0.0},
+                                   {"steps_per_second", result.wall_seconds > 0 ? result.steps / result.wall_seconds : 0.0},
+                                   {"threads", options.threads}};
+  recorder.finish(make_summary(scenario, sim, stats, result), timing);
+  return result;
+}
+
+}  // namespace starling

@@ -1,0 +1,185 @@
+#include "starling/world/collision_world.hpp"
+
+#include <btBulletCollisionCommon.h>
+
+#include <algorithm>
+#include <cassert>
+
+static_assert(sizeof(btScalar) == sizeof(double),
+              "Starling needs double-precision Bullet: build against pkg-config bullet-float64");
+
+namespace starling {
+
+namespace {
+
+// Collision filter groups. Physical obstacle shapes take part in no pair
+// tests (they are ray targets only); zones are tested against UAV bodies.
+constexpr int kGroupUav = 1 << 0;
+constexpr int kGroupObstacle = 1 << 1;
+constexpr int kGroupZone = 1 << 2;
+
+// User index encoding: UAVs are >= 0, obstacle objects encode -(index + 1).
+int obstacle_tag(int index) { return -(index + 1); }
+int obstacle_index(int tag) { return -tag - 1; }
+
+btVector3 to_bt(const Vec3& v) { return {v.x(), v.y(), v.z()}; }
+
+std::unique_ptr<btCollisionShape> make_shape(const ObstacleSpec& o, double inflate) {
+  switch (o.shape) {
+    case ShapeType::cylinder:
+      return std::make_unique<btCylinderShapeZ>(
+          btVector3(o.radius + inflate, o.radius + inflate, 0.5 * (o.z_max - o.z_min) + inflate));
+    case ShapeType::sphere:
+      return std::make_unique<btSphereShape>(o.radius + inflate);
+    case ShapeType::box:
+      return std::make_unique<btBoxShape>(to_bt(0.5 * o.size + Vec3::Constant(inflate)));
+  }
+  return nullptr;
+}
+
+}  // namespace
+
+struct CollisionWorld::Impl {
+  btDefaultCollisionConfiguration config;
+  btCollisionDispatcher dispatcher{&config};
+  btDbvtBroadphase broadphase;
+  btCollisionWorld world{&dispatcher, &broadphase, &config};
+
+  std::vector<ObstacleSpec> specs;
+  std::vector<std::unique_ptr<btCollisionShape>> shapes;
+  std::vector<std::unique_ptr<btCollisionObject>> obstacle_objects;  // physical, index = obstacle
+  std::vector<std::unique_ptr<btCollisionObject>> zone_objects;      // inflated, index = obstacle
+  btSphereShape uav_shape{0.5};
+  std::vector<std::unique_ptr<btCollisionObject>> uav_objects;
+
+  ~Impl() {
+    for (auto& o : uav_objects) world.removeCollisionObject(o.get());
+    for (auto& o : zone_objects) world.removeCollisionObject(o.get());
+    for (auto& o : obstacle_objects) world.removeCollisionObject(o.get());
+  }
+};
+
+CollisionWorld::CollisionWorld(const std::vector<ObstacleSpec>& obstacles, int uav_count, double body_radius,
+                               double safety_margin)
+    : impl_(std::make_unique<Impl>()) {
+  Impl& w = *impl_;
+  w.specs = obstacles;
+  w.uav_shape.setUnscaledRadius(body_radius);
+  for (std::size_t i = 0; i < obstacles.size(); ++i) {
+    const int tag = obstacle_tag(static_cast<int>(i));
+    const bool moving = obstacles[i].motion.type != MotionType::fixed;
+    auto add = [&](double inflate, int group, int mask, std::vector<std::unique_ptr<btCollisionObject>>& into) {
+      w.shapes.push_back(make_shape(obstacles[i], inflate));
+      auto obj = std::make_unique<btCollisionObject>();
+      obj->setCollisionShape(w.shapes.back().get());
+      obj->setUserIndex(tag);
+      // Kinematic objects live in the broadphase's dynamic tree, so moving them is cheap.
+      obj->setCollisionFlags(moving ? btCollisionObject::CF_KINEMATIC_OBJECT : btCollisionObject::CF_STATIC_OBJECT);
+      w.world.addCollisionObject(obj.get(), group, mask);
+      into.push_back(std::move(obj));
+    };
+    add(0.0, kGroupObstacle, 0, w.obstacle_objects);
+    add(safety_margin, kGroupZone, kGroupUav, w.zone_objects);
+  }
+  for (int i = 0; i < uav_count; ++i) {
+    auto obj = std::make_unique<btCollisionObject>();
+    obj->setCollisionShape(&w.uav_shape);
+    obj->setUserIndex(i);
+    obj->setCollisionFlags(btCollisionObject::CF_KINEMATIC_OBJECT);
+    w.world.addCollisionObject(obj.get(), kGroupUav, kGroupUav | kGroupZone);
+    w.uav_objects.push_back(std::move(obj));
+  }
+}
+
+CollisionWorld::~CollisionWorld() = default;
+
+int CollisionWorld::obstacle_count() const { return static_cast<int>(impl_->specs.size()); }
+
+void CollisionWorld::sync(double t, std::span<const Vec3> uav_positions) {
+  Impl& w = *impl_;
+  assert(uav_positions.size() == w.uav_objects.size());
+  btTransform tr;
+  tr.setIdentity();
+  for (std::size_t i = 0; i < w.specs.size(); ++i) {
+    tr.setOrigin(to_bt(w.specs[i].center_at(t)));
+    w.obstacle_objects[i]->setWorldTransform(tr);
+    w.zone_objects[i]->setWorldTransform(tr);
+  }
+  for (std::size_t i = 0; i < uav_positions.size(); ++i) {
+    tr.setOrigin(to_bt(uav_positions[i]));
+    w.uav_objects[i]->setWorldTransform(tr);
+  }
+  w.world.updateAabbs();
+}
+
+void CollisionWorld::obstacles_near(const Vec3& p, double radius, std::vector<int>& out) const {
+  struct Collect final : btBroadphaseAabbCallback {
+    std::vector<int>* out;
+    bool process(const btBroadphaseProxy* proxy) override {
+      if (proxy->m_collisionFilterGroup & kGroupObstacle) {
+        const auto* obj = static_cast<const btCollisionObject*>(proxy->m_clientObject);
+        out->push_back(obstacle_index(obj->getUserIndex()));
+      }
+      return true;
+    }
+  } collect;
+  out.clear();
+  collect.out = &out;
+  const Vec3 r = Vec3::Constant(radius);
+  impl_->broadphase.aabbTest(to_bt(p - r), to_bt(p + r), collect);
+  std::sort(out.begin(), out.end());  // canonical order, independent of the tree's layout
+}
+
+RayHit CollisionWorld::cast_ray(const Vec3& from, const Vec3& to, std::span<const int> candidates) const {
+  const Impl& w = *impl_;
+  btTransform from_tr, to_tr;
+  from_tr.setIdentity();
+  to_tr.setIdentity();
+  from_tr.setOrigin(to_bt(from));
+  to_tr.setOrigin(to_bt(to));
+  RayHit best;
+  double best_fraction = 1.0;
+  for (int index : candidates) {
+    const btCollisionObject* obj = w.obstacle_objects[static_cast<std::size_t>(index)].get();
+    btCollisionWorld::ClosestRayResultCallback cb(from_tr.getOrigin(), to_tr.getOrigin());
+    btCollisionWorld::rayTestSingle(from_tr, to_tr, const_cast<btCollisionObject*>(obj), obj->getCollisionShape(),
+                                    obj->getWorldTransform(), cb);
+    // Strictly closer wins; ties keep the lower index (candidates are sorted).
+    if (cb.hasHit() && cb.m_closestHitFraction < best_fraction) {
+      best_fraction = cb.m_closestHitFraction;
+      best.hit = true;
+      best.obstacle = index;
+    }
+  }
+  if (best.hit) {
+    best.point = from + best_fraction * (to - from);
+    best.distance = best_fraction * (to - from).norm();
+  }
+  return best;
+}
+
+ContactReport CollisionWorld::check_contacts() {
+  Impl& w = *impl_;
+  w.world.computeOverlappingPairs();
+  w.dispatcher.dispatchAllCollisionPairs(w.broadphase.getOverlappingPairCache(), w.world.getDispatchInfo(),
+                                         &w.dispatcher);
+  ContactReport report;
+  report.in_zone.assign(w.uav_objects.size(), 0);
+  const int manifolds = w.dispatcher.getNumManifolds();
+  for (int m = 0; m < manifolds; ++m) {
+    const btPersistentManifold* pm = w.dispatcher.getManifoldByIndexInternal(m);
+    bool penetrating = false;
+    for (int c = 0; c < pm->getNumContacts(); ++c) penetrating = penetrating || pm->getContactPoint(c).getDistance() < 0.0;
+    if (!penetrating) continue;
+    const int a = pm->getBody0()->getUserIndex(), b = pm->getBody1()->getUserIndex();
+    if (a >= 0 && b >= 0) {
+      ++report.uav_pairs;
+    } else {
+      ++report.obstacle_pairs;
+      report.in_zone[static_cast<std::size_t>(a >= 0 ? a : b)] = 1;
+    }
+  }
+  return report;
+}
+
+}  // namespace starling
