@@ -1,16 +1,28 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# Unit tests mirror the source tree: tests/unit/<module>/*_test.cpp.
-file(GLOB_RECURSE STARLING_UNIT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*_test.cpp)
-add_executable(starling_unit_tests ${STARLING_UNIT_TESTS})
-target_link_libraries(starling_unit_tests PRIVATE starling_core GTest::gtest_main)
-target_include_directories(starling_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_compile_definitions(starling_unit_tests PRIVATE
-  STARLING_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  STARLING_EXE="$<TARGET_FILE:starling>")
-add_dependencies(starling_unit_tests starling)
-gtest_discover_tests(starling_unit_tests
-  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
-  PROPERTIES LABELS unit
-  DISCOVERY_TIMEOUT 60)
+# One test binary per suite; every test is registered with ctest under a label:
+#   unit        tests/unit/<module>/*_test.cpp, mirroring src/ (fast)
+#   integration tests/integration/*_test.cpp, end-to-end runs of the CLI
+#   paper       tests/paper/*_test.cpp, the paper's claims over several seeds (ctest -L paper)
+function(starling_test_suite name dir label)
+  file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*_test.cpp)
+  if(NOT sources)
+    return()
+  endif()
+  add_executable(${name} ${sources} ${CMAKE_CURRENT_SOURCE_DIR}/support/test_support.cpp)
+  target_link_libraries(${name} PRIVATE starling_core GTest::gtest_main)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(${name} PRIVATE
+    STARLING_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    STARLING_EXE="$<TARGET_FILE:starling>")
+  add_dependencies(${name} starling)
+  gtest_discover_tests(${name}
+    WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
+    PROPERTIES LABELS ${label}
+    DISCOVERY_TIMEOUT 120)
+endfunction()
+
+starling_test_suite(starling_unit_tests unit unit)
+starling_test_suite(starling_integration_tests integration integration)
+starling_test_suite(starling_paper_tests paper paper)

@@ -9,24 +9,31 @@
 #include "cli/commands.hpp"
 #include "starling/common/errors.hpp"
 
+namespace starling::cli {
+namespace {
+int g_exit_code = kExitOk;
+}
+void set_exit_code(int code) { g_exit_code = code; }
+int exit_code() { return g_exit_code; }
+}  // namespace starling::cli
+
 int main(int argc, char** argv) {
+  using namespace starling::cli;
   CLI::App app{"Starling: fixed-wing UAV swarm flocking simulator (starling-inspired and Olfati-Saber controllers)"};
   app.set_version_flag("--version", std::string(STARLING_VERSION));
   app.require_subcommand(1);
-  starling::cli::add_run_command(app);
+  add_run_command(app);
   try {
-    app.parse(argc, argv);
+    app.parse(argc, argv);  // runs the chosen sub-command's callback
   } catch (const CLI::ParseError& e) {
     const int code = app.exit(e);
-    return code == 0 ? 0 : 2;
-  }
-  try {
-    return starling::cli::dispatch(app);
+    return code == 0 ? kExitOk : kExitBadInput;
   } catch (const starling::InputError& e) {
     std::cerr << "error: " << e.what() << "\n";
-    return 2;
+    return kExitBadInput;
   } catch (const std::exception& e) {
     std::cerr << "internal error: " << e.what() << "\n";
-    return 1;
+    return kExitInternal;
   }
+  return exit_code();
 }

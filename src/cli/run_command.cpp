@@ -27,8 +27,6 @@ struct RunArgs {
   bool quiet = false;
 } g_run;
 
-CLI::App* g_run_cmd = nullptr;
-
 int run_command() {
   std::vector<Override> overrides;
   for (const auto& s : g_run.sets) overrides.push_back(Override::parse(s));
@@ -52,17 +50,17 @@ int run_command() {
       if (!g_run.quiet)
         std::cerr << scenario.name << ": " << r.steps << " steps, " << r.time_reached << " s simulated in "
                   << r.wall_seconds << " s; outputs in " << options.out_dir.string() << "\n";
-      return 0;
+      return kExitOk;
     case RunStatus::interrupted:
       std::cerr << "interrupted: records up to t = " << r.time_reached << " s kept in " << options.out_dir.string()
                 << " (summary.json has \"complete\": false)\n";
-      return 130;
+      return kExitInterrupted;
     case RunStatus::fault:
       std::cerr << "error: " << r.message << "; records up to t = " << r.time_reached << " s kept in "
                 << options.out_dir.string() << "\n";
-      return 3;
+      return kExitFault;
   }
-  return 1;
+  return kExitInternal;
 }
 
 }  // namespace
@@ -79,12 +77,7 @@ void add_run_command(CLI::App& app) {
       ->check(CLI::Range(0, 1024));
   run->add_flag("--force,-f", g_run.force, "Write into a non-empty output directory");
   run->add_flag("--quiet,-q", g_run.quiet, "No progress output");
-  g_run_cmd = run;
-}
-
-int dispatch(CLI::App&) {
-  if (g_run_cmd && g_run_cmd->parsed()) return run_command();
-  return 2;
+  run->callback([] { set_exit_code(run_command()); });
 }
 
 }  // namespace starling::cli

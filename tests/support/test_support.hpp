@@ -1,0 +1,39 @@
+#pragma once
+// Helpers shared by the test suites: paths to shipped files, scratch
+// directories, running the CLI, reading CSV and JSON outputs.
+
+#include <filesystem>
+#include <map>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "starling/scenario/scenario.hpp"
+
+namespace starling::test {
+
+/// Absolute path of a file in the source tree, e.g. source_path("scenarios/obstacle_dense.yaml").
+std::filesystem::path source_path(const std::string& relative);
+/// A fresh, empty directory unique to the running test.
+std::filesystem::path scratch_dir(const std::string& tag = "");
+/// Loads a shipped scenario with overrides given as "key=value" strings.
+Scenario shipped_scenario(const std::string& name, const std::vector<std::string>& overrides = {});
+
+struct CommandResult {
+  int exit_code = -1;
+  std::string output;  ///< stdout and stderr together
+};
+/// Runs the starling executable with these arguments (shell-quoted here).
+CommandResult run_cli(const std::vector<std::string>& args);
+
+struct Csv {
+  std::vector<std::string> header;
+  std::vector<std::vector<std::string>> rows;
+  int column(const std::string& name) const;  ///< -1 if absent
+};
+Csv read_csv(const std::filesystem::path& file);
+nlohmann::json read_json(const std::filesystem::path& file);
+std::string read_text(const std::filesystem::path& file);
+
+}  // namespace starling::test
