@@ -22,7 +22,7 @@ struct RunArgs {
   std::string controller;
   std::string sensor;
   long long seed = -1;
-  int threads = 1;
+  int threads = 0;
   bool force = false;
   bool quiet = false;
 } g_run;
@@ -73,7 +73,7 @@ void add_run_command(CLI::App& app) {
   run->add_option("--controller", g_run.controller, "Override controller.type");
   run->add_option("--sensor", g_run.sensor, "Override sensor.type (raycast | oracle)");
   run->add_option("--seed", g_run.seed, "Override the scenario seed")->check(CLI::NonNegativeNumber);
-  run->add_option("--threads,-j", g_run.threads, "Worker threads (0: all cores); results do not depend on it")
+  run->add_option("--threads,-j", g_run.threads, "Worker threads (default 0: all cores); results do not depend on it")
       ->check(CLI::Range(0, 1024));
   run->add_flag("--force,-f", g_run.force, "Write into a non-empty output directory");
   run->add_flag("--quiet,-q", g_run.quiet, "No progress output");

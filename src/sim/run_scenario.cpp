@@ -1,5 +1,7 @@
 #include "starling/sim/run_scenario.hpp"
 
+#include <unistd.h>
+
 #include <chrono>
 #include <cstdio>
 
@@ -16,27 +18,30 @@ using Clock = std::chrono::steady_clock;
 
 class Progress {
  public:
-  Progress(const Scenario& s, bool quiet) : scenario_(s), quiet_(quiet), start_(Clock::now()), last_(start_) {}
-  void update(double t, bool force = false) {
-    if (quiet_) return;
+  Progress(const Scenario& s, bool quiet)
+      : scenario_(s), quiet_(quiet), tty_(isatty(STDERR_FILENO) == 1), start_(Clock::now()), last_(start_) {}
+  /// Only runs longer than a second get progress: one line rewritten twice a
+  /// second on a terminal, a new line every 10 s otherwise (logs stay readable).
+  void update(double t, bool final = false) {
+    if (quiet_ || (final && !shown_)) return;
     const auto now = Clock::now();
     const double elapsed = std::chrono::duration<double>(now - start_).count();
-    // Only runs longer than a second get a progress line, refreshed twice a second.
-    if (!force && (elapsed < 1.0 || std::chrono::duration<double>(now - last_).count() < 0.5)) return;
-    if (force && !shown_) return;
+    const double every = tty_ ? 0.5 : 10.0;
+    if (!final && (elapsed < 1.0 || std::chrono::duration<double>(now - last_).count() < every)) return;
     last_ = now;
     shown_ = true;
     const double rtf = elapsed > 0 ? t / elapsed : 0.0;
     const double eta = rtf > 0 ? (scenario_.duration - t) / rtf : 0.0;
-    std::fprintf(stderr, "\r%s: t = %.1f / %.1f s (%3.0f%%), %.0fx real time, %.0f s left   ", scenario_.name.c_str(),
-                 t, scenario_.duration, 100.0 * t / scenario_.duration, rtf, eta);
-    if (force) std::fprintf(stderr, "\n");
+    std::fprintf(stderr, "%s%s: t = %.1f / %.1f s (%3.0f%%), %.0fx real time, %.0f s left%s", tty_ ? "\r" : "",
+                 scenario_.name.c_str(), t, scenario_.duration, 100.0 * t / scenario_.duration, rtf, eta,
+                 tty_ && !final ? "   " : "\n");
     std::fflush(stderr);
   }
 
  private:
   const Scenario& scenario_;
   bool quiet_;
+  bool tty_;
   bool shown_ = false;
   Clock::time_point start_, last_;
 };

@@ -1,6 +1,7 @@
 #include "starling/world/collision_world.hpp"
 
 #include <btBulletCollisionCommon.h>
+#include <BulletCollision/NarrowPhaseCollision/btRaycastCallback.h>
 
 #include <algorithm>
 #include <cassert>
@@ -49,6 +50,7 @@ struct CollisionWorld::Impl {
   std::vector<std::unique_ptr<btCollisionShape>> shapes;
   std::vector<std::unique_ptr<btCollisionObject>> obstacle_objects;  // physical, index = obstacle
   std::vector<std::unique_ptr<btCollisionObject>> zone_objects;      // inflated, index = obstacle
+  std::vector<btVector3> aabb_min, aabb_max;  // physical obstacles, refreshed by sync()
   btSphereShape uav_shape{0.5};
   std::vector<std::unique_ptr<btCollisionObject>> uav_objects;
 
@@ -100,10 +102,13 @@ void CollisionWorld::sync(double t, std::span<const Vec3> uav_positions) {
   assert(uav_positions.size() == w.uav_objects.size());
   btTransform tr;
   tr.setIdentity();
+  w.aabb_min.resize(w.specs.size());
+  w.aabb_max.resize(w.specs.size());
   for (std::size_t i = 0; i < w.specs.size(); ++i) {
     tr.setOrigin(to_bt(w.specs[i].center_at(t)));
     w.obstacle_objects[i]->setWorldTransform(tr);
     w.zone_objects[i]->setWorldTransform(tr);
+    w.obstacle_objects[i]->getCollisionShape()->getAabb(tr, w.aabb_min[i], w.aabb_max[i]);
   }
   for (std::size_t i = 0; i < uav_positions.size(); ++i) {
     tr.setOrigin(to_bt(uav_positions[i]));
@@ -140,7 +145,15 @@ RayHit CollisionWorld::cast_ray(const Vec3& from, const Vec3& to, std::span<cons
   RayHit best;
   double best_fraction = 1.0;
   for (int index : candidates) {
-    const btCollisionObject* obj = w.obstacle_objects[static_cast<std::size_t>(index)].get();
+    const auto k = static_cast<std::size_t>(index);
+    // A ray that misses the bounding box cannot hit the shape: skip the
+    // (much dearer) convex cast. This leaves only the rays of the sectors
+    // that can see the obstacle.
+    btScalar param = 1.0;
+    btVector3 normal;
+    if (!btRayAabb(from_tr.getOrigin(), to_tr.getOrigin(), w.aabb_min[k], w.aabb_max[k], param, normal)) continue;
+    if (param > best_fraction) continue;  // the box is entered beyond the best hit so far
+    const btCollisionObject* obj = w.obstacle_objects[k].get();
     btCollisionWorld::ClosestRayResultCallback cb(from_tr.getOrigin(), to_tr.getOrigin());
     btCollisionWorld::rayTestSingle(from_tr, to_tr, const_cast<btCollisionObject*>(obj), obj->getCollisionShape(),
                                     obj->getWorldTransform(), cb);

@@ -18,3 +18,112 @@ TEST(InstructionSolver, MatchesModelReferenceValues) {
 
 }  // namespace
 }  // namespace starling
+
+namespace starling {
+namespace {
+
+UavState cruising(double V, double psi = 0.0) {
+  UavState s;
+  s.V = V;
+  s.psi = psi;
+  return s;
+}
+
+TEST(InstructionSolver, OneEulerStepRealisesTheCommandedAcceleration) {
+  // MODEL.md §2.4: with commands recomputed each step, Vdot = u_par, psidot = u_perp / V, hddot = u_h.
+  VehicleParams p;
+  const double dt = 0.025;
+  for (double psi : {0.0, 0.7, -2.1}) {
+    UavState s = cruising(10.0, psi);
+    s.hdot = 1.0;
+    s.position.z() = 20.0;
+    const Vec3 u(0.8, -0.3, 0.5);
+    const UavState n = integrate(s, solve_instruction(s, u, p), p, dt);
+    const double u_par = u.x() * std::cos(psi) + u.y() * std::sin(psi);
+    const double u_perp = -u.x() * std::sin(psi) + u.y() * std::cos(psi);
+    EXPECT_NEAR((n.V - s.V) / dt, u_par, 1e-9);
+    EXPECT_NEAR((n.psi - s.psi) / dt, u_perp / s.V, 1e-9);
+    EXPECT_NEAR((n.hdot - s.hdot) / dt, u.z(), 1e-9);
+  }
+}
+
+TEST(InstructionSolver, TimeConstantsCancelInTheClosedLoop) {
+  VehicleParams a, b;
+  b.tau_v = 2.0;
+  b.tau_psi = 0.3;
+  b.tau_hdot = 0.9;
+  b.tau_h = 3.0;
+  UavState s = cruising(8.0, 0.4);
+  const Vec3 u(0.2, 0.4, -0.1);
+  const UavState na = integrate(s, solve_instruction(s, u, a), a, 0.025);
+  const UavState nb = integrate(s, solve_instruction(s, u, b), b, 0.025);
+  EXPECT_NEAR(na.V, nb.V, 1e-12);
+  EXPECT_NEAR(na.psi, nb.psi, 1e-12);
+  EXPECT_NEAR(na.hdot, nb.hdot, 1e-12);
+}
+
+TEST(FixedWing, ConstantCommandConvergesWithTheAirspeedTimeConstant) {
+  VehicleParams p;
+  const double dt = 0.025;
+  UavState s = cruising(6.0);
+  AutopilotCommand c{12.0, 0.0, 0.0};
+  // After one time constant a first-order lag covers 1 - 1/e of the step.
+  const int steps = static_cast<int>(p.tau_v / dt);
+  for (int k = 0; k < steps; ++k) s = integrate(s, c, p, dt);
+  EXPECT_NEAR((s.V - 6.0) / 6.0, 1.0 - std::exp(-1.0), 0.01);
+  for (int k = 0; k < 10 * steps; ++k) s = integrate(s, c, p, dt);
+  EXPECT_NEAR(s.V, 12.0, 1e-3);
+}
+
+TEST(FixedWing, HeadingConvergesWithItsTimeConstant) {
+  VehicleParams p;
+  const double dt = 0.025;
+  UavState s = cruising(15.0);
+  AutopilotCommand c{15.0, 0.3, 0.0};  // small step: the turn-rate limit is not reached
+  const int steps = static_cast<int>(p.tau_psi / dt);
+  for (int k = 0; k < steps; ++k) s = integrate(s, c, p, dt);
+  EXPECT_NEAR(s.psi / 0.3, 1.0 - std::exp(-1.0), 0.02);
+}
+
+TEST(FixedWing, AltitudeSettlesOnTheCommand) {
+  VehicleParams p;
+  UavState s = cruising(10.0);
+  AutopilotCommand c{10.0, 0.0, 3.0};
+  for (int k = 0; k < 2000; ++k) s = integrate(s, c, p, 0.025);
+  EXPECT_NEAR(s.position.z(), 3.0, 1e-3);
+  EXPECT_NEAR(s.hdot, 0.0, 1e-3);
+}
+
+TEST(FixedWing, ConstraintsHoldUnderSaturatingCommands) {
+  VehicleParams p;
+  const double dt = 0.025;
+  UavState s = cruising(10.0);
+  int turn_hits = 0;
+  for (int k = 0; k < 4000; ++k) {
+    // Alternate wildly saturating commands in every channel.
+    const double sign = (k / 200) % 2 ? 1.0 : -1.0;
+    const Vec3 u(sign * 500.0, -sign * 800.0, sign * 300.0);
+    LimitHits hits;
+    const UavState n = integrate(s, solve_instruction(s, u, p), p, dt, &hits);
+    turn_hits += hits.turn_rate;
+    ASSERT_GE(n.V, p.v_min);
+    ASSERT_LE(n.V, p.v_max);
+    ASSERT_GE(n.hdot, p.glide_min);
+    ASSERT_LE(n.hdot, p.climb_max);
+    ASSERT_LE(std::fabs(n.psi - s.psi) / dt, p.n_max * p.g / s.V + 1e-9);
+    s = n;
+  }
+  EXPECT_GT(turn_hits, 100);  // the limit really acted
+}
+
+TEST(FixedWing, TurnRateLimitMatchesReferenceValues) {
+  VehicleParams p;
+  for (auto [V, limit] : {std::pair{5.0, 10.0}, std::pair{15.0, 10.0 / 3.0}}) {
+    UavState s = cruising(V);
+    const UavState n = integrate(s, AutopilotCommand{V, 100.0, 0.0}, p, 0.025);
+    EXPECT_NEAR(n.psi / 0.025, limit, 1e-9);
+  }
+}
+
+}  // namespace
+}  // namespace starling

@@ -1,0 +1,86 @@
+#include "starling/world/collision_world.hpp"
+
+#include <gtest/gtest.h>
+
+namespace starling {
+namespace {
+
+ObstacleSpec cylinder_at(double x, double y, double r) {
+  ObstacleSpec o;
+  o.shape = ShapeType::cylinder;
+  o.radius = r;
+  o.z_min = -50;
+  o.z_max = 400;
+  o.center = {x, y, 175};
+  return o;
+}
+
+TEST(CollisionWorld, CountsAUavInsideAnObstacleZoneAndNotOneOutside) {
+  CollisionWorld world({cylinder_at(0, 0, 10)}, 2, 0.5, 0.0);
+  const std::vector<Vec3> uavs{Vec3(9.0, 0, 10), Vec3(12.0, 0, 10)};
+  world.sync(0.0, uavs);
+  const ContactReport r = world.check_contacts();
+  EXPECT_EQ(r.obstacle_pairs, 1);
+  EXPECT_EQ(r.in_zone[0], 1);
+  EXPECT_EQ(r.in_zone[1], 0);
+  EXPECT_EQ(r.uav_pairs, 0);
+}
+
+TEST(CollisionWorld, SafetyMarginInflatesTheZone) {
+  const std::vector<Vec3> uav{Vec3(12.0, 0, 10)};  // body surface 1.5 m from the cylinder
+  CollisionWorld tight({cylinder_at(0, 0, 10)}, 1, 0.5, 1.0);
+  tight.sync(0.0, uav);
+  EXPECT_EQ(tight.check_contacts().obstacle_pairs, 0);
+  CollisionWorld wide({cylinder_at(0, 0, 10)}, 1, 0.5, 2.0);
+  wide.sync(0.0, uav);
+  EXPECT_EQ(wide.check_contacts().obstacle_pairs, 1);
+}
+
+TEST(CollisionWorld, UavBodiesTouchBelowTwiceTheirRadius) {
+  CollisionWorld world({}, 3, 0.5, 0.0);
+  const std::vector<Vec3> uavs{Vec3(0, 0, 0), Vec3(0.9, 0, 0), Vec3(5, 0, 0)};
+  world.sync(0.0, uavs);
+  EXPECT_EQ(world.check_contacts().uav_pairs, 1);
+  const std::vector<Vec3> apart{Vec3(0, 0, 0), Vec3(1.1, 0, 0), Vec3(5, 0, 0)};
+  world.sync(0.0, apart);
+  EXPECT_EQ(world.check_contacts().uav_pairs, 0);
+}
+
+TEST(CollisionWorld, MovingObstaclesAreWhereTheirPathSays) {
+  ObstacleSpec o = cylinder_at(0, 0, 2);
+  o.motion.type = MotionType::constant_velocity;
+  o.motion.velocity = {10, 0, 0};
+  CollisionWorld world({o}, 1, 0.5, 0.0);
+  const std::vector<Vec3> uav{Vec3(20, 0, 0)};
+  world.sync(0.0, uav);
+  EXPECT_EQ(world.check_contacts().obstacle_pairs, 0);
+  world.sync(2.0, uav);  // the cylinder is now centred on the UAV
+  EXPECT_EQ(world.check_contacts().obstacle_pairs, 1);
+  std::vector<int> near;
+  world.obstacles_near(Vec3(20, 0, 0), 1.0, near);
+  EXPECT_EQ(near, std::vector<int>{0});
+}
+
+TEST(CollisionWorld, SpheresAndBoxes) {
+  ObstacleSpec s;
+  s.shape = ShapeType::sphere;
+  s.center = {0, 0, 0};
+  s.radius = 3;
+  ObstacleSpec b;
+  b.shape = ShapeType::box;
+  b.center = {20, 0, 0};
+  b.size = {4, 4, 4};
+  CollisionWorld world({s, b}, 3, 0.5, 0.0);
+  const std::vector<Vec3> uavs{Vec3(3.3, 0, 0), Vec3(22.4, 0, 0), Vec3(10, 0, 0)};
+  world.sync(0.0, uavs);
+  const ContactReport r = world.check_contacts();
+  EXPECT_EQ(r.obstacle_pairs, 2);
+  EXPECT_EQ(r.in_zone, (std::vector<std::uint8_t>{1, 1, 0}));
+  const RayHit hit = world.cast_ray({10, 0, 0}, {30, 0, 0}, std::vector<int>{0, 1});
+  ASSERT_TRUE(hit.hit);
+  EXPECT_EQ(hit.obstacle, 1);
+  EXPECT_NEAR(hit.distance, 8.0, 1e-3);
+}
+
+}  // namespace
+}  // namespace starling
