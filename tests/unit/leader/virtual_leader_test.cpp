@@ -1,0 +1,49 @@
+#include "starling/leader/virtual_leader.hpp"
+
+#include <gtest/gtest.h>
+
+#include "support/test_support.hpp"
+
+namespace starling {
+namespace {
+
+Vec3 leader_at(const Scenario& s, double t) {
+  VirtualLeader l(s.leader);
+  const auto steps = static_cast<int>(std::llround(t / s.dt));
+  for (int k = 0; k < steps; ++k) l.advance(k * s.dt, s.dt);
+  return l.reference().q;
+}
+
+TEST(VirtualLeader, EllipseMatchesTheClosedForm) {
+  // MODEL.md §12: q_L(25 s) = (158.67, 80.00, 7.16), q_L(41.2 s) = (295.0, 42.94, 13.77).
+  const Scenario s = test::shipped_scenario("static_and_dynamic");
+  const Vec3 a = leader_at(s, 25.0);
+  EXPECT_NEAR(a.x(), 160 * (1 - std::cos(25.0 / 16)), 1e-6);
+  EXPECT_NEAR(a.y(), 80 * std::sin(25.0 / 16), 1e-6);
+  EXPECT_NEAR(a.z(), 10 * (1 - std::cos(25.0 / 5)), 1e-6);
+  const Vec3 b = leader_at(s, 41.2);
+  EXPECT_NEAR(b.x(), 295.0, 0.05);
+  EXPECT_NEAR(b.y(), 42.94, 0.01);
+  EXPECT_NEAR(b.z(), 13.77, 0.01);
+}
+
+TEST(VirtualLeader, StopAtClampsEachCoordinate) {
+  const Scenario s = test::shipped_scenario("obstacle_dense");
+  VirtualLeader l(s.leader);
+  for (int k = 0; k < 1600; ++k) l.advance(k * s.dt, s.dt);
+  EXPECT_NEAR(l.reference().q.x(), 220, 1e-9);
+  EXPECT_NEAR(l.reference().q.y(), 220, 1e-9);
+  EXPECT_NEAR(l.reference().q.z(), 160, 1e-9);
+  EXPECT_EQ(l.reference().p, Vec3::Zero());
+  const Vec3 mid = leader_at(s, 36.675);  // x, y stop at 36.67 s; h keeps climbing
+  EXPECT_NEAR(mid.x(), 220, 1e-9);
+  EXPECT_NEAR(mid.z(), 146.7, 0.01);
+}
+
+TEST(VirtualLeader, RejectsUnknownVariables) {
+  EXPECT_TRUE(LeaderVelocity::check_expression("t*2").empty());
+  EXPECT_FALSE(LeaderVelocity::check_expression("y*2").empty());
+}
+
+}  // namespace
+}  // namespace starling

@@ -1,0 +1,62 @@
+#include "starling/metrics/metrics.hpp"
+
+#include <gtest/gtest.h>
+
+namespace starling {
+namespace {
+
+TEST(OrderParameter, ReferenceValues) {
+  // MODEL.md §12: identical velocities give 1, two opposite velocities give -1.
+  const std::vector<Vec3> same(5, Vec3(1, 2, 0.5));
+  EXPECT_NEAR(order_parameter(same), 1.0, 1e-12);
+  const std::vector<Vec3> opposite{Vec3(1, 0, 0), Vec3(-3, 0, 0)};
+  EXPECT_NEAR(order_parameter(opposite), -1.0, 1e-12);
+}
+
+TEST(OrderParameter, EqualsThePairwiseDefinition) {
+  const std::vector<Vec3> v{Vec3(1, 0, 0), Vec3(0, 2, 0), Vec3(1, 1, 1), Vec3(-1, 0.5, 0)};
+  double sum = 0;
+  for (std::size_t i = 0; i < v.size(); ++i)
+    for (std::size_t j = 0; j < v.size(); ++j)
+      if (i != j) sum += v[i].dot(v[j]) / (v[i].norm() * v[j].norm());
+  EXPECT_NEAR(order_parameter(v), sum / (4 * 3), 1e-12);
+}
+
+TEST(Metrics, TrackingSafetyAndClearance) {
+  std::vector<UavState> uavs(2);
+  uavs[0].position = {0, 0, 10};
+  uavs[1].position = {4, 0, 14};
+  uavs[0].V = uavs[1].V = 10;
+  const std::vector<Mode> modes{Mode::evasion, Mode::following};
+  ObstacleSpec c;
+  c.shape = ShapeType::cylinder;
+  c.radius = 3;
+  c.z_min = -50;
+  c.z_max = 50;
+  c.center = {10, 0, 0};
+  const std::vector<ObstacleSpec> obstacles{c};
+  ContactReport contacts;
+  contacts.in_zone = {0, 1};
+  contacts.obstacle_pairs = 1;
+  MetricsInput in;
+  in.uavs = uavs;
+  in.modes = modes;
+  in.leader_position = {2, 0, 10};
+  in.obstacles = obstacles;
+  in.contacts = &contacts;
+  in.virtual_zone_clearance = 5;
+  std::vector<double> per;
+  const Metrics m = compute_metrics(in, per);
+  EXPECT_NEAR(m.tracking_error, 2.0, 1e-12);
+  EXPECT_NEAR(m.altitude_error, 2.0, 1e-12);
+  EXPECT_NEAR(m.safety, 0.5, 1e-12);
+  EXPECT_NEAR(m.min_obstacle_clearance, 3.0, 1e-12);
+  EXPECT_NEAR(per[0], 3.0, 1e-12);
+  EXPECT_EQ(m.virtual_zone_uavs, 1);
+  EXPECT_EQ(m.evading, 1);
+  EXPECT_EQ(m.following, 1);
+  EXPECT_NEAR(m.order, 1.0, 1e-12);
+}
+
+}  // namespace
+}  // namespace starling

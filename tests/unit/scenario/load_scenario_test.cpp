@@ -1,0 +1,111 @@
+#include "starling/scenario/load_scenario.hpp"
+
+#include "starling/common/errors.hpp"
+
+#include <gtest/gtest.h>
+
+#include "support/test_support.hpp"
+
+namespace starling {
+namespace {
+
+const char* kMinimal = R"(
+name: minimal
+duration: 1.0
+leader: {start: [0, 0, 0], velocity: [6, 6, 4]}
+)";
+
+std::string error_of(const std::string& text, const std::vector<Override>& o = {}) {
+  try {
+    parse_scenario(text, "bad.yaml", o);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(ScenarioLoader, ShippedScenariosParse) {
+  for (const char* name : {"obstacle_dense", "dynamic_threat", "static_and_dynamic"}) {
+    const Scenario s = test::shipped_scenario(name);
+    EXPECT_EQ(s.name, name);
+    EXPECT_EQ(s.swarm.count, 50);
+    EXPECT_GT(s.step_count(), 1000);
+    EXPECT_FALSE(s.obstacles.empty());
+  }
+}
+
+TEST(ScenarioLoader, DefaultsFillAMinimalScenario) {
+  const Scenario s = parse_scenario(kMinimal, "minimal.yaml");
+  EXPECT_EQ(s.seed, 1u);
+  EXPECT_DOUBLE_EQ(s.dt, 0.025);
+  EXPECT_EQ(s.record_every, 4);
+  EXPECT_EQ(s.swarm.count, 50);
+  EXPECT_DOUBLE_EQ(s.vehicle.v_min, 5.0);
+  EXPECT_DOUBLE_EQ(s.sensor.range, 15.0);
+  EXPECT_EQ(s.step_count(), 40);
+  EXPECT_TRUE(s.obstacles.empty());
+}
+
+TEST(ScenarioLoader, ResolvedYamlReadsBackIdentically) {
+  const Scenario a = test::shipped_scenario("static_and_dynamic");
+  const std::string yaml = scenario_to_yaml(a);
+  const Scenario b = parse_scenario(yaml, "resolved.yaml");
+  EXPECT_EQ(scenario_to_yaml(b), yaml);
+  EXPECT_EQ(b.leader.velocity[0].expression, "10*sin(t/16)");
+  ASSERT_EQ(b.obstacles.size(), a.obstacles.size());
+  EXPECT_EQ(b.obstacles[0].motion.to, a.obstacles[0].motion.to);
+}
+
+TEST(ScenarioLoader, OverridesReplaceValuesAndListEntries) {
+  const Scenario s = test::shipped_scenario("dynamic_threat", {"swarm.count=7", "obstacles.0.radius=4.5", "seed=9"});
+  EXPECT_EQ(s.swarm.count, 7);
+  EXPECT_DOUBLE_EQ(s.obstacles[0].radius, 4.5);
+  EXPECT_EQ(s.seed, 9u);
+}
+
+TEST(ScenarioLoader, ErrorsNameFileLineColumnAndKey) {
+  const std::string text = std::string(kMinimal) + "swarm:\n  count: -3\n";
+  EXPECT_EQ(error_of(text), "bad.yaml:6:10: swarm.count: expected an integer in [1, 100000], got -3");
+}
+
+TEST(ScenarioLoader, UnknownKeysSuggestTheClosestOne) {
+  const std::string text = std::string(kMinimal) + "vehicle: {v_mni: 3}\n";
+  EXPECT_EQ(error_of(text), "bad.yaml:5:11: vehicle.v_mni: unknown key 'v_mni' (did you mean 'v_min'?)");
+}
+
+TEST(ScenarioLoader, CrossFieldChecks) {
+  EXPECT_NE(error_of(std::string(kMinimal) + "vehicle: {v_min: 20}\n").find("expected v_min <= v_max"), std::string::npos);
+  EXPECT_NE(error_of(std::string(kMinimal) + "dt: 0.3\n").find("expected dt <= 0.15"), std::string::npos);
+  EXPECT_NE(error_of("duration: 1.01\nleader: {start: [0,0,0], velocity: [1,1,1]}\n").find("expected a multiple of dt"),
+            std::string::npos);
+  EXPECT_NE(error_of(std::string(kMinimal) + "obstacles:\n  - {shape: sphere, center: [5, 5, 5], radius: 2}\n")
+                .find("obstacle overlaps the swarm's initial box"),
+            std::string::npos);
+}
+
+TEST(ScenarioLoader, LeaderExpressionsMustParseAndUseOnlyT) {
+  const std::string bad = "duration: 1\nleader: {start: [0, 0, 0], velocity: [\"sin(x)\", 1, 1]}\n";
+  EXPECT_NE(error_of(bad).find("bad.yaml:2:39: leader.velocity.0: expected a number or an expression of t"),
+            std::string::npos)
+      << error_of(bad);
+  const std::string broken = "duration: 1\nleader: {start: [0, 0, 0], velocity: [\"3*(t\", 1, 1]}\n";
+  EXPECT_NE(error_of(broken).find("leader.velocity.0"), std::string::npos);
+}
+
+TEST(ScenarioLoader, RefusesNonYamlEmptyBinaryAndDeepInput) {
+  EXPECT_NE(error_of("").find("empty scenario"), std::string::npos);
+  EXPECT_NE(error_of("name: [unclosed").find("not valid YAML"), std::string::npos);
+  EXPECT_NE(error_of(std::string("a\0b", 3)).find("not a text file"), std::string::npos);
+  EXPECT_NE(error_of(std::string(200, '[') + std::string(200, ']')).find("nesting deeper than"), std::string::npos);
+  EXPECT_NE(error_of("just a string").find("expected a mapping"), std::string::npos);
+}
+
+TEST(ScenarioLoader, OverridePathsMustExist) {
+  EXPECT_NE(error_of(kMinimal, {{"obstacles.3.radius", "2"}}).find("does not exist"), std::string::npos);
+  EXPECT_NE(error_of(kMinimal, {{"leader.start.7", "2"}}).find("not a valid index"), std::string::npos);
+  EXPECT_NE(error_of(kMinimal, {{"vehicle.v_maxx", "2"}}).find("did you mean 'v_max'"), std::string::npos);
+  EXPECT_THROW(Override::parse("novalue"), InputError);
+}
+
+}  // namespace
+}  // namespace starling
