@@ -1,0 +1,170 @@
+// End-to-end runs of `starling run`: files, columns, constraints, determinism,
+// refusals and interruption.
+
+#include <fcntl.h>
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <csignal>
+#include <fstream>
+#include <sstream>
+
+#include "starling/record/run_recorder.hpp"
+#include "support/test_support.hpp"
+
+namespace starling {
+namespace {
+
+using test::read_csv;
+using test::read_json;
+using test::read_text;
+using test::run_cli;
+using test::scratch_dir;
+using test::source_path;
+
+std::vector<std::string> split_header(const std::string& h) {
+  std::vector<std::string> out;
+  std::stringstream ss(h);
+  for (std::string c; std::getline(ss, c, ',');) out.push_back(c);
+  return out;
+}
+
+TEST(RunCommand, WritesEveryDocumentedFileWithItsColumns) {
+  const auto out = scratch_dir();
+  const auto r = run_cli({"run", source_path("scenarios/static_and_dynamic.yaml").string(), "--out", out.string(),
+                          "--force", "--quiet", "--set", "duration=2", "--set", "swarm.count=8"});
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  for (const char* f : {"trajectory.csv", "leader.csv", "obstacles.csv", "metrics.csv", "summary.json", "scenario.yaml",
+                        "timing.json"})
+    EXPECT_TRUE(std::filesystem::exists(out / f)) << f;
+  const auto traj = read_csv(out / "trajectory.csv");
+  EXPECT_EQ(traj.header, split_header(kTrajectoryHeader));
+  EXPECT_EQ(traj.rows.size(), 8u * (80 / 4 + 1));  // 80 steps, every 4th recorded, plus t = 0
+  EXPECT_EQ(read_csv(out / "leader.csv").header, split_header(kLeaderHeader));
+  const auto obstacles = read_csv(out / "obstacles.csv");
+  EXPECT_EQ(obstacles.header, split_header(kObstaclesHeader));
+  EXPECT_EQ(obstacles.rows.size(), 9u * 21u);
+  EXPECT_EQ(read_csv(out / "metrics.csv").header, split_header(kMetricsHeader));
+  const auto summary = read_json(out / "summary.json");
+  EXPECT_EQ(summary["scenario"], "static_and_dynamic");
+  EXPECT_EQ(summary["steps"], 80);
+  EXPECT_EQ(summary["complete"], true);
+  EXPECT_DOUBLE_EQ(summary["simulated_seconds"].get<double>(), 2.0);
+  EXPECT_TRUE(summary["safety"].contains("min"));
+  EXPECT_TRUE(summary["order"].contains("mean"));
+  EXPECT_TRUE(read_json(out / "timing.json").contains("wall_seconds"));
+  // No partial files remain after a complete run.
+  for (const auto& e : std::filesystem::directory_iterator(out)) EXPECT_NE(e.path().extension(), ".partial") << e.path();
+}
+
+TEST(RunCommand, EveryRecordedSampleSatisfiesTheVehicleConstraints) {
+  const auto out = scratch_dir();
+  const auto r = run_cli({"run", source_path("scenarios/static_and_dynamic.yaml").string(), "--out", out.string(),
+                          "--quiet", "--set", "duration=20", "--set", "record_every=1"});
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto traj = read_csv(out / "trajectory.csv");
+  const int V = traj.column("V"), hdot = traj.column("hdot"), psi = traj.column("psi"), id = traj.column("id");
+  std::map<std::string, std::pair<double, double>> previous;  // id -> (V, psi) of the previous sample
+  const double dt = 0.025;
+  for (const auto& row : traj.rows) {
+    const double v = std::stod(row[V]), c = std::stod(row[hdot]), p = std::stod(row[psi]);
+    ASSERT_GE(v, 5.0);
+    ASSERT_LE(v, 15.0);
+    ASSERT_GE(c, -5.0);
+    ASSERT_LE(c, 5.0);
+    auto it = previous.find(row[id]);
+    if (it != previous.end()) {
+      const double turn = std::fabs(std::remainder(p - it->second.second, 2 * M_PI)) / dt;
+      ASSERT_LE(turn, 50.0 / it->second.first + 1e-6) << "UAV " << row[id] << " at t = " << row[0];
+    }
+    previous[row[id]] = {v, p};
+  }
+}
+
+TEST(RunCommand, SameSeedGivesByteIdenticalFilesWhateverTheThreadCount) {
+  const auto a = scratch_dir("a"), b = scratch_dir("b"), c = scratch_dir("c");
+  auto run = [&](const std::filesystem::path& out, const std::string& threads, const std::string& seed) {
+    const auto r = run_cli({"run", source_path("scenarios/dynamic_threat.yaml").string(), "--out", out.string(),
+                            "--threads", threads, "--seed", seed, "--quiet", "--force", "--set", "duration=6", "--set",
+                            "swarm.count=20"});
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+  };
+  run(a, "1", "3");
+  run(b, "2", "3");
+  run(c, "1", "4");
+  for (const char* f : {"trajectory.csv", "leader.csv", "obstacles.csv", "metrics.csv", "summary.json", "scenario.yaml"})
+    EXPECT_EQ(read_text(a / f), read_text(b / f)) << f;
+  EXPECT_NE(read_text(a / "trajectory.csv"), read_text(c / "trajectory.csv"));
+}
+
+TEST(RunCommand, ResolvedScenarioReproducesTheRun) {
+  const auto a = scratch_dir("a"), b = scratch_dir("b");
+  auto r = run_cli({"run", source_path("scenarios/obstacle_dense.yaml").string(), "--out", a.string(), "--quiet",
+                    "--set", "duration=3", "--set", "swarm.count=12", "--seed", "5"});
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  r = run_cli({"run", (a / "scenario.yaml").string(), "--out", b.string(), "--quiet"});
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  for (const char* f : {"trajectory.csv", "metrics.csv", "summary.json", "scenario.yaml"})
+    EXPECT_EQ(read_text(a / f), read_text(b / f)) << f;
+}
+
+TEST(RunCommand, RefusesANonEmptyOutputDirectoryWithoutForce) {
+  const auto out = scratch_dir();
+  std::ofstream(out / "keep.txt") << "mine";
+  const auto r = run_cli({"run", source_path("scenarios/obstacle_dense.yaml").string(), "--out", out.string(), "--quiet",
+                          "--set", "duration=1"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find("not empty; pass --force"), std::string::npos) << r.output;
+  EXPECT_FALSE(std::filesystem::exists(out / "trajectory.csv"));
+}
+
+TEST(RunCommand, BadScenarioExitsWithCode2AndWritesNothing) {
+  const auto dir = scratch_dir();
+  std::ofstream(dir / "bad.yaml") << "duration: 1\nleader: {start: [0, 0, 0], velocity: [1, 1, 1]}\nsensor: {range: 0}\n";
+  const auto out = dir / "out";
+  const auto r = run_cli({"run", (dir / "bad.yaml").string(), "--out", out.string()});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find("bad.yaml:3:17: sensor.range: expected a number > 0, got 0"), std::string::npos) << r.output;
+  EXPECT_FALSE(std::filesystem::exists(out));
+}
+
+TEST(RunCommand, SigtermLeavesConsistentIncompleteOutputs) {
+  const auto out = scratch_dir();
+  std::filesystem::remove(out);
+  const std::string scenario = source_path("scenarios/static_and_dynamic.yaml").string();
+  const pid_t pid = fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    const int devnull = open("/dev/null", O_WRONLY);
+    dup2(devnull, 2);
+    execl(STARLING_EXE, STARLING_EXE, "run", scenario.c_str(), "--out", out.c_str(), "--quiet", "--threads", "1",
+          static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  // Wait until the run is under way (its partial files exist), then stop it.
+  for (int i = 0; i < 500 && !std::filesystem::exists(out / ".trajectory.csv.partial"); ++i) usleep(20000);
+  usleep(300000);
+  kill(pid, SIGTERM);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 130);
+  const auto summary = read_json(out / "summary.json");
+  EXPECT_EQ(summary["complete"], false);
+  EXPECT_EQ(summary["status"], "interrupted");
+  const double reached = summary["simulated_seconds"].get<double>();
+  EXPECT_GT(reached, 0.0);
+  EXPECT_LT(reached, 100.0);
+  // Every CSV parses: as many cells on every row as in the header, no sample after the time reached.
+  for (const char* f : {"trajectory.csv", "leader.csv", "obstacles.csv", "metrics.csv"}) {
+    const auto csv = read_csv(out / f);
+    ASSERT_FALSE(csv.rows.empty()) << f;
+    for (const auto& row : csv.rows) ASSERT_EQ(row.size(), csv.header.size()) << f;
+    EXPECT_LE(std::stod(csv.rows.back()[0]), reached) << f;
+  }
+}
+
+}  // namespace
+}  // namespace starling
