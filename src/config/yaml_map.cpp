@@ -100,8 +100,8 @@ void YamlMap::fail_at(const YAML::Node& at, const std::string& key_path, const s
   throw InputError(located_message(file_, at.IsDefined() ? at.Mark() : node_.Mark(), key_path, message));
 }
 
-double YamlMap::scalar_number(const YAML::Node& n, const std::string& kp) const {
-  if (!n.IsScalar()) fail_at(n, kp, "expected a number");
+double YamlMap::scalar_number(const YAML::Node& n, const std::string& kp, const char* what) const {
+  if (!n.IsScalar()) fail_at(n, kp, std::string("expected ") + what);
   double v = 0.0;
   const std::string& s = n.Scalar();
   if (!parse_double(s, v)) {
@@ -111,7 +111,7 @@ double YamlMap::scalar_number(const YAML::Node& n, const std::string& kp) const 
     if (lower == ".nan" || lower == "nan" || lower == ".inf" || lower == "+.inf" || lower == "-.inf" ||
         lower == "inf" || lower == "-inf")
       fail_at(n, kp, "expected a finite number, got '" + s + "'");
-    fail_at(n, kp, "expected a number, got '" + s + "'");
+    fail_at(n, kp, std::string("expected ") + what + ", got '" + s + "'");
   }
   if (!std::isfinite(v)) fail_at(n, kp, "expected a finite number, got '" + s + "'");
   return v;
@@ -123,7 +123,7 @@ double YamlMap::number(const std::string& key, std::optional<double> fallback, B
     if (!fallback) fail_at(node_, key_path(key), "missing required key (expected " + bound.describe() + ")");
     return *fallback;
   }
-  double v = scalar_number(n, key_path(key));
+  double v = scalar_number(n, key_path(key), "a number");
   if (!bound.contains(v)) fail_at(n, key_path(key), "expected " + bound.describe() + ", got " + n.Scalar());
   return v;
 }
@@ -134,7 +134,7 @@ int YamlMap::integer(const std::string& key, std::optional<int> fallback, Bound 
     if (!fallback) fail_at(node_, key_path(key), "missing required key (expected an integer)");
     return *fallback;
   }
-  double v = scalar_number(n, key_path(key));
+  double v = scalar_number(n, key_path(key), "an integer");
   if (v != std::floor(v) || std::fabs(v) > 2e9) fail_at(n, key_path(key), "expected an integer, got " + n.Scalar());
   if (!bound.contains(v)) {
     std::string d = bound.describe();
@@ -211,7 +211,7 @@ std::vector<double> YamlMap::numbers(const std::string& key, std::size_t count) 
     fail_at(n, kp, "expected a list of " + std::to_string(count) + " numbers" +
                        (n.IsSequence() ? ", got " + std::to_string(n.size()) : ""));
   std::vector<double> out;
-  for (std::size_t i = 0; i < count; ++i) out.push_back(scalar_number(n[i], kp + "." + std::to_string(i)));
+  for (std::size_t i = 0; i < count; ++i) out.push_back(scalar_number(n[i], kp + "." + std::to_string(i), "a number"));
   return out;
 }
 

@@ -292,7 +292,7 @@ ControllerConfig read_controller(YamlMap& m) {
 void validate_cross_fields(const Scenario& s, YamlMap& root) {
   const VehicleParams& v = s.vehicle;
   if (v.v_min > v.v_max)
-    root.fail_at(root.node()["vehicle"], "vehicle.v_min", "expected v_min <= v_max, got v_min = " +
+    root.fail_at(root.node()["vehicle"].IsMap() ? root.node()["vehicle"]["v_min"] : root.node(), "vehicle.v_min", "expected v_min <= v_max, got v_min = " +
                  format_double(v.v_min) + " > v_max = " + format_double(v.v_max));
   // Explicit Euler of the autopilot lags is stable for dt < 2 tau; we ask for a
   // margin of 4x so that the discrete response stays close to the continuous one.

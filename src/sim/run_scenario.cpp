@@ -87,9 +87,11 @@ void prepare_output_dir(const std::filesystem::path& dir, bool force) {
 }
 
 RunResult run_scenario(const Scenario& scenario, const RunOptions& options) {
-  prepare_output_dir(options.out_dir, options.force);
   const auto start = Clock::now();
+  // Built first: a scenario that cannot be set up (e.g. UAVs that do not fit
+  // in their initial box) fails before any directory or file is created.
   Simulation sim(scenario, options.threads);
+  prepare_output_dir(options.out_dir, options.force);
   RunRecorder recorder(options.out_dir, scenario);
   MetricsSummary stats;
   Progress progress(scenario, options.quiet);

@@ -53,7 +53,7 @@ class YamlMap {
 
  private:
   YAML::Node get(const std::string& key);
-  double scalar_number(const YAML::Node& n, const std::string& key_path) const;
+  double scalar_number(const YAML::Node& n, const std::string& key_path, const char* what) const;
 
   YAML::Node node_;
   std::string file_;

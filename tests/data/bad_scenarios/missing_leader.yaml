@@ -1,0 +1,2 @@
+name: bad
+duration: 2.0

@@ -1,0 +1,2 @@
+name: [unclosed
+duration: 2
