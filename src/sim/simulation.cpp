@@ -180,6 +180,9 @@ void Simulation::step() {
   communicate();
   decide_and_integrate();
   leader_.advance(time(), scenario_.dt);
+  if (!all_finite(leader_.reference().q) || !all_finite(leader_.reference().p))
+    throw SimulationFault("non-finite virtual leader position or velocity at t = " + format_double(time() + scenario_.dt) +
+                          " s (check leader.velocity)");
   ++step_;
   for (std::size_t i = 0; i < uavs_.size(); ++i) positions_[i] = uavs_[i].position;
   world_.sync(time(), positions_);

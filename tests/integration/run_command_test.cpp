@@ -168,3 +168,27 @@ TEST(RunCommand, SigtermLeavesConsistentIncompleteOutputs) {
 
 }  // namespace
 }  // namespace starling
+
+namespace starling {
+namespace {
+
+TEST(RunCommand, NumericalFaultStopsTheRunAndKeepsTheRecords) {
+  const auto dir = test::scratch_dir();
+  // sqrt(1 - t) is NaN after t = 1 s.
+  std::ofstream(dir / "nan.yaml") << "duration: 3\nswarm: {count: 4}\n"
+                                     "leader: {start: [0, 0, 0], velocity: [\"sqrt(1-t)\", 1, 0]}\n";
+  const auto out = dir / "out";
+  const auto r = test::run_cli({"run", (dir / "nan.yaml").string(), "--out", out.string(), "--quiet"});
+  EXPECT_EQ(r.exit_code, 3) << r.output;
+  EXPECT_NE(r.output.find("non-finite"), std::string::npos) << r.output;
+  const auto summary = test::read_json(out / "summary.json");
+  EXPECT_EQ(summary["complete"], false);
+  EXPECT_EQ(summary["status"], "fault");
+  EXPECT_NEAR(summary["simulated_seconds"].get<double>(), 1.0, 0.05);
+  const auto metrics = test::read_csv(out / "metrics.csv");
+  for (const auto& row : metrics.rows)
+    for (const auto& cell : row) ASSERT_EQ(cell.find("nan"), std::string::npos) << "NaN written into metrics.csv";
+}
+
+}  // namespace
+}  // namespace starling
