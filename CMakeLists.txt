@@ -13,6 +13,7 @@ option(STARLING_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(STARLING_BUILD_RENDER "Build the OSMesa off-screen renderer" ON)
 option(STARLING_WERROR "Treat warnings in Starling's own code as errors" ON)
 option(STARLING_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+option(STARLING_FUZZ "Build the libFuzzer targets (needs clang); instruments all of Starling" OFF)
 
 find_package(PkgConfig REQUIRED)
 # Double-precision Bullet: the .pc file adds -DBT_USE_DOUBLE_PRECISION, which must match the library.
@@ -33,12 +34,20 @@ if(STARLING_SANITIZE)
     -fno-sanitize-recover=undefined)
   target_link_options(starling_flags INTERFACE -fsanitize=address,undefined)
 endif()
+if(STARLING_FUZZ)
+  target_compile_options(starling_flags INTERFACE -fsanitize=fuzzer-no-link,address,undefined
+    -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  target_link_options(starling_flags INTERFACE -fsanitize=address,undefined)
+endif()
 
 add_subdirectory(src)          # starling_core: the simulation library
 if(STARLING_BUILD_RENDER)
   add_subdirectory(render)     # starling_render: OSMesa off-screen renderer
 endif()
 add_subdirectory(src/cli)      # the `starling` executable
+if(STARLING_FUZZ)
+  add_subdirectory(fuzz)       # libFuzzer targets
+endif()
 
 if(STARLING_BUILD_TESTS)
   enable_testing()

@@ -1,0 +1,6 @@
+# Fuzz targets (clang + libFuzzer). Configure with
+#   CXX=clang++ cmake -S . -B build-fuzz -DSTARLING_FUZZ=ON -DSTARLING_BUILD_TESTS=OFF -DSTARLING_BUILD_RENDER=OFF
+# and run scripts/fuzz (docs/RELIABILITY.md).
+add_executable(scenario_loader_fuzz scenario_loader_fuzz.cpp)
+target_link_libraries(scenario_loader_fuzz PRIVATE starling_core)
+target_link_options(scenario_loader_fuzz PRIVATE -fsanitize=fuzzer)
