@@ -1,0 +1,60 @@
+// Bit-for-bit reproducibility on every shipped scenario (short horizons):
+// same seed -> identical states across runs and thread counts, another seed
+// -> different ones. (File-level identity is in run_command_test.cpp.)
+
+#include <gtest/gtest.h>
+
+#include <functional>
+
+#include "starling/scenario/load_scenario.hpp"
+#include "starling/sim/simulation.hpp"
+#include "support/test_support.hpp"
+
+namespace starling {
+namespace {
+
+std::vector<std::string> shipped() {
+  std::vector<std::string> names;
+  for (const auto& e : std::filesystem::directory_iterator(test::source_path("scenarios")))
+    if (e.path().extension() == ".yaml") names.push_back(e.path().stem().string());
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+/// FNV-1a over the exact bytes of every UAV state at every step.
+std::uint64_t state_hash(const Scenario& s, int threads) {
+  Simulation sim(s, threads);
+  std::uint64_t h = 1469598103934665603ull;
+  auto mix = [&h](const void* p, std::size_t n) {
+    const auto* b = static_cast<const unsigned char*>(p);
+    for (std::size_t i = 0; i < n; ++i) h = (h ^ b[i]) * 1099511628211ull;
+  };
+  while (sim.step_index() < s.step_count()) {
+    sim.step();
+    for (const UavState& u : sim.uavs()) {
+      mix(u.position.data(), 3 * sizeof(double));
+      mix(&u.psi, sizeof u.psi);
+      mix(&u.V, sizeof u.V);
+      mix(&u.hdot, sizeof u.hdot);
+    }
+    for (Mode m : sim.modes()) mix(&m, sizeof m);
+  }
+  return h;
+}
+
+TEST(Determinism, EveryShippedScenarioIsIndependentOfTheThreadCount) {
+  const auto names = shipped();
+  ASSERT_GE(names.size(), 3u);
+  for (const auto& name : names) {
+    // A short horizon that still reaches the first obstacles of the paper scenarios.
+    const Scenario s = test::shipped_scenario(name, {"duration=4", "swarm.count=24"});
+    const std::uint64_t one = state_hash(s, 1);
+    EXPECT_EQ(one, state_hash(s, 2)) << name;
+    EXPECT_EQ(one, state_hash(s, 1)) << name << " (rerun)";
+    const Scenario other_seed = test::shipped_scenario(name, {"duration=4", "swarm.count=24", "seed=77"});
+    EXPECT_NE(one, state_hash(other_seed, 1)) << name;
+  }
+}
+
+}  // namespace
+}  // namespace starling
