@@ -6,6 +6,8 @@
 #include <algorithm>
 #include <cassert>
 
+#include "world/surface_mesh.hpp"
+
 static_assert(sizeof(btScalar) == sizeof(double),
               "Starling needs double-precision Bullet: build against pkg-config bullet-float64");
 
@@ -48,6 +50,7 @@ struct CollisionWorld::Impl {
 
   std::vector<ObstacleSpec> specs;
   std::vector<std::unique_ptr<btCollisionShape>> shapes;
+  std::vector<SurfaceMesh> meshes;  // ray targets when tessellated
   std::vector<std::unique_ptr<btCollisionObject>> obstacle_objects;  // physical, index = obstacle
   std::vector<std::unique_ptr<btCollisionObject>> zone_objects;      // inflated, index = obstacle
   std::vector<btVector3> aabb_min, aabb_max;  // physical obstacles, refreshed by sync()
@@ -62,26 +65,38 @@ struct CollisionWorld::Impl {
 };
 
 CollisionWorld::CollisionWorld(const std::vector<ObstacleSpec>& obstacles, int uav_count, double body_radius,
-                               double safety_margin)
+                               double safety_margin, double ray_mesh_tolerance)
     : impl_(std::make_unique<Impl>()) {
   Impl& w = *impl_;
+  // Objects are created at the origin and placed by the first sync(). Without
+  // deferral, DBVT would pair every new proxy with all the others piled up
+  // there: n^2 / 2 pairs (50 million for 10,000 UAVs).
+  w.broadphase.m_deferedcollide = true;
   w.specs = obstacles;
   w.uav_shape.setUnscaledRadius(body_radius);
   for (std::size_t i = 0; i < obstacles.size(); ++i) {
     const int tag = obstacle_tag(static_cast<int>(i));
     const bool moving = obstacles[i].motion.type != MotionType::fixed;
-    auto add = [&](double inflate, int group, int mask, std::vector<std::unique_ptr<btCollisionObject>>& into) {
-      w.shapes.push_back(make_shape(obstacles[i], inflate));
+    auto add = [&](btCollisionShape* shape, int group, int mask, std::vector<std::unique_ptr<btCollisionObject>>& into) {
       auto obj = std::make_unique<btCollisionObject>();
-      obj->setCollisionShape(w.shapes.back().get());
+      obj->setCollisionShape(shape);
       obj->setUserIndex(tag);
       // Kinematic objects live in the broadphase's dynamic tree, so moving them is cheap.
       obj->setCollisionFlags(moving ? btCollisionObject::CF_KINEMATIC_OBJECT : btCollisionObject::CF_STATIC_OBJECT);
       w.world.addCollisionObject(obj.get(), group, mask);
       into.push_back(std::move(obj));
     };
-    add(0.0, kGroupObstacle, 0, w.obstacle_objects);
-    add(safety_margin, kGroupZone, kGroupUav, w.zone_objects);
+    // Ray target: the tessellated surface, or the exact convex shape (tolerance 0).
+    if (ray_mesh_tolerance > 0.0) {
+      w.meshes.push_back(make_surface_mesh(obstacles[i], ray_mesh_tolerance));
+      add(w.meshes.back().shape.get(), kGroupObstacle, 0, w.obstacle_objects);
+    } else {
+      w.shapes.push_back(make_shape(obstacles[i], 0.0));
+      add(w.shapes.back().get(), kGroupObstacle, 0, w.obstacle_objects);
+    }
+    // Safety zone: always the exact convex shape, so contact checks are exact.
+    w.shapes.push_back(make_shape(obstacles[i], safety_margin));
+    add(w.shapes.back().get(), kGroupZone, kGroupUav, w.zone_objects);
   }
   for (int i = 0; i < uav_count; ++i) {
     auto obj = std::make_unique<btCollisionObject>();

@@ -3,9 +3,11 @@
 // every UAV body lives in one btCollisionWorld with a DBVT broadphase. This is
 // the only interface to Bullet; no other module includes Bullet headers.
 //
-// Objects per obstacle: the physical shape (target of range-sensor rays) and
-// its safety zone (the shape inflated by the scenario's safety_margin), which
-// UAV bodies are contact-tested against. UAV bodies are spheres.
+// Objects per obstacle: the physical surface (target of range-sensor rays) and
+// its safety zone (the exact convex shape inflated by the scenario's
+// safety_margin), which UAV bodies are contact-tested against. UAV bodies are
+// spheres. Ray targets are BVH triangle meshes of the surface with chord error
+// below `ray_mesh_tolerance` (m), or the exact convex shapes when it is 0.
 
 #include <cstdint>
 #include <memory>
@@ -31,10 +33,13 @@ struct ContactReport {
   std::vector<std::uint8_t> in_zone; ///< per UAV: 1 if its body touches any obstacle zone
 };
 
+/// m, default chord error of the ray-target tessellation.
+inline constexpr double kDefaultRayMeshTolerance = 2e-4;
+
 class CollisionWorld {
  public:
   CollisionWorld(const std::vector<ObstacleSpec>& obstacles, int uav_count, double body_radius,
-                 double safety_margin);
+                 double safety_margin, double ray_mesh_tolerance = kDefaultRayMeshTolerance);
   ~CollisionWorld();
   CollisionWorld(const CollisionWorld&) = delete;
   CollisionWorld& operator=(const CollisionWorld&) = delete;

@@ -29,12 +29,17 @@ double analytic_distance(double a, double cx, double cy, double r) {
   return b - std::sqrt(disc);
 }
 
-TEST(RangeSensor, HorizontalRaysReturnAnalyticDistancesToACylinder) {
+class RayTargets : public ::testing::TestWithParam<double> {};
+
+// Both ray targets: the tessellated surface (default) and Bullet's exact convex shape (0).
+INSTANTIATE_TEST_SUITE_P(MeshAndExact, RayTargets, ::testing::Values(kDefaultRayMeshTolerance, 0.0));
+
+TEST_P(RayTargets, HorizontalRaysReturnAnalyticDistancesToACylinder) {
   SensorConfig cfg;
   cfg.elevation_rays = 1;
   cfg.azimuth_rays = 360;
   cfg.range = 15;
-  CollisionWorld world({cylinder(12, 3, 4)}, 1, 0.5, 0.0);
+  CollisionWorld world({cylinder(12, 3, 4)}, 1, 0.5, 0.0, GetParam());
   const std::vector<Vec3> uav{Vec3(0, 0, 10)};
   world.sync(0.0, uav);
   RangeSensor sensor(cfg);
@@ -151,6 +156,37 @@ TEST(Perception, VelocityIsEstimatedFromSuccessiveReadings) {
   ASSERT_EQ(est.size(), 1u);
   EXPECT_NEAR(est[0].velocity.x(), 0.0, 0.2);
   EXPECT_NEAR(est[0].velocity.y(), 5.0, 0.2);
+}
+
+}  // namespace
+}  // namespace starling
+
+namespace starling {
+namespace {
+
+TEST_P(RayTargets, ElevatedRaysHitSpheresAndBoxesWhereGeometrySays) {
+  ObstacleSpec s;
+  s.shape = ShapeType::sphere;
+  s.center = {10, 0, 0};
+  s.radius = 3;
+  ObstacleSpec b;
+  b.shape = ShapeType::box;
+  b.center = {0, 10, 0};
+  b.size = {4, 4, 4};
+  CollisionWorld world({s, b}, 1, 0.5, 0.0, GetParam());
+  const std::vector<Vec3> uav{Vec3::Zero()};
+  world.sync(0.0, uav);
+  const std::vector<int> both{0, 1};
+  const RayHit hs = world.cast_ray({0, 0, 0}, {15, 0, 0}, both);
+  ASSERT_TRUE(hs.hit);
+  EXPECT_EQ(hs.obstacle, 0);
+  EXPECT_NEAR(hs.distance, 7.0, 1e-3);
+  // A ray climbing at 10 degrees toward the box face at y = 8 meets it at 8 / cos(10 deg).
+  const double e = 10.0 * kPi / 180;
+  const RayHit hb = world.cast_ray({0, 0, 0}, Vec3(0, std::cos(e), std::sin(e)) * 15, both);
+  ASSERT_TRUE(hb.hit);
+  EXPECT_EQ(hb.obstacle, 1);
+  EXPECT_NEAR(hb.distance, 8.0 / std::cos(e), 1e-3);
 }
 
 }  // namespace

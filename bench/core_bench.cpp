@@ -1,0 +1,102 @@
+// Benchmarks of the simulation core: one full step at several swarm sizes,
+// and the phases that dominate it (neighbour search, sensing, contacts).
+// Swarms keep the paper's density as they grow: the initial box scales with
+// the cube root of the count.
+
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <string>
+
+#include "starling/scenario/load_scenario.hpp"
+#include "starling/sensing/range_sensor.hpp"
+#include "starling/sim/neighbour_grid.hpp"
+#include "starling/sim/simulation.hpp"
+
+namespace starling {
+namespace {
+
+Scenario paper_scene(int count, const std::string& name = "obstacle_dense") {
+  const double side = 10.0 * std::cbrt(count / 50.0);
+  const std::string box = "[0, " + std::to_string(side) + "]";
+  return load_scenario(std::string(STARLING_SOURCE_DIR) + "/scenarios/" + name + ".yaml",
+                       {{"swarm.count", std::to_string(count)},
+                        {"swarm.init.x", box},
+                        {"swarm.init.y", box},
+                        {"swarm.init.h", box},
+                        {"obstacles", "[]"}});
+}
+
+/// A simulation advanced until the swarm has formed up (2 s), then stepped.
+void BM_Step(benchmark::State& state) {
+  const Scenario s = paper_scene(static_cast<int>(state.range(0)));
+  Simulation sim(s, static_cast<int>(state.range(1)));
+  for (int k = 0; k < 80; ++k) sim.step();
+  for (auto _ : state) sim.step();
+  state.counters["uav_steps/s"] = benchmark::Counter(static_cast<double>(state.iterations()) * state.range(0),
+                                                     benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_Step)->Args({50, 1})->Args({1000, 1})->Args({1000, 2})->Args({10000, 2})->Unit(benchmark::kMillisecond);
+
+/// The paper's obstacle field with the 50-UAV swarm next to an obstacle.
+void BM_StepObstacleDense(benchmark::State& state) {
+  const Scenario s = load_scenario(std::string(STARLING_SOURCE_DIR) + "/scenarios/obstacle_dense.yaml");
+  Simulation sim(s, 1);
+  for (int k = 0; k < 400; ++k) sim.step();  // t = 10 s: inside the obstacle field
+  for (auto _ : state) sim.step();
+}
+BENCHMARK(BM_StepObstacleDense)->Unit(benchmark::kMillisecond);
+
+void BM_NeighbourGrid(benchmark::State& state) {
+  const Scenario s = paper_scene(static_cast<int>(state.range(0)));
+  Simulation sim(s, 1);
+  std::vector<Vec3> points;
+  for (const UavState& u : sim.uavs()) points.push_back(u.position);
+  NeighbourGrid grid(15.0);
+  std::vector<int> out;
+  for (auto _ : state) {
+    grid.build(points);
+    for (int i = 0; i < static_cast<int>(points.size()); ++i) grid.query(i, 15.0, out);
+    benchmark::DoNotOptimize(out.data());
+  }
+}
+BENCHMARK(BM_NeighbourGrid)->Arg(50)->Arg(1000)->Arg(10000)->Unit(benchmark::kMillisecond);
+
+/// One full ray fan (36 x 5) of a UAV 5 m from a cylinder's surface.
+void BM_RayFan(benchmark::State& state) {
+  ObstacleSpec c;
+  c.shape = ShapeType::cylinder;
+  c.radius = 10;
+  c.z_min = -50;
+  c.z_max = 400;
+  c.center = {15, 0, 175};
+  CollisionWorld world({c}, 1, 0.5, 0.0);
+  const std::vector<Vec3> uav{Vec3(0, 0, 20)};
+  world.sync(0.0, uav);
+  RangeSensor sensor(SensorConfig{});
+  std::vector<int> candidates;
+  std::vector<RayReading> rays;
+  for (auto _ : state) {
+    sensor.scan(world, uav[0], 0.0, candidates, rays);
+    benchmark::DoNotOptimize(rays.data());
+  }
+}
+BENCHMARK(BM_RayFan)->Unit(benchmark::kMicrosecond);
+
+void BM_ContactCheck(benchmark::State& state) {
+  const Scenario s = paper_scene(static_cast<int>(state.range(0)));
+  Simulation sim(s, 1);
+  std::vector<Vec3> points;
+  for (const UavState& u : sim.uavs()) points.push_back(u.position);
+  CollisionWorld world({}, static_cast<int>(points.size()), 0.5, 0.0);
+  for (auto _ : state) {
+    world.sync(0.0, points);  // as in a step: transforms and broadphase refreshed, then the contact pass
+    benchmark::DoNotOptimize(world.check_contacts());
+  }
+}
+BENCHMARK(BM_ContactCheck)->Arg(50)->Arg(1000)->Arg(10000)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+}  // namespace starling
+
+BENCHMARK_MAIN();
