@@ -13,7 +13,7 @@ option(STARLING_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(STARLING_BUILD_RENDER "Build the OSMesa off-screen renderer" ON)
 option(STARLING_WERROR "Treat warnings in Starling's own code as errors" ON)
 option(STARLING_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
-option(STARLING_BUILD_BENCH "Build the Google Benchmark binaries in bench/" ON)
+option(STARLING_BUILD_BENCH "Build the Google Benchmark targets in bench/ (needs libbenchmark-dev)" ON)
 option(STARLING_FUZZ "Build the libFuzzer targets (needs clang); instruments all of Starling" OFF)
 
 find_package(PkgConfig REQUIRED)
@@ -46,9 +46,7 @@ if(STARLING_BUILD_RENDER)
   add_subdirectory(render)     # starling_render: OSMesa off-screen renderer
 endif()
 add_subdirectory(src/cli)      # the `starling` executable
-if(STARLING_BUILD_BENCH)
-  add_subdirectory(bench)      # Google Benchmark binaries
-endif()
+add_subdirectory(bench)        # benchmarks; bench/CMakeLists.txt honours STARLING_BUILD_BENCH
 if(STARLING_FUZZ)
   add_subdirectory(fuzz)       # libFuzzer targets
 endif()
