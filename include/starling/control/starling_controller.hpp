@@ -1,0 +1,47 @@
+#pragma once
+// The starling-inspired flocking controller (spec §3, eqs. 20-23): the
+// collective, local-following and evasion patterns combined as
+//   u_i = f_nei + f_obs + f_neg,
+//   f_nei = c3 f_pos - c4 [beta f_vel + (1 - beta) f_lof],
+// with the pattern conversions of the paper's §3.4 / Fig. 9. The recorded
+// mode is evasion if gamma = 1, else following if beta = 0, else collective.
+//
+// Memory: one RotationLatch per UAV (c_r per obstacle, A9), indexed by the
+// deciding UAV's id; decide() for UAV i touches only slot i, so UAVs can be
+// decided in parallel and in any order.
+
+#include <vector>
+
+#include "starling/control/evasion_pattern.hpp"
+#include "starling/control/starling_params.hpp"
+
+namespace starling {
+
+/// Everything one decision computed, for tests and diagnostics.
+struct StarlingTerms {
+  Vec3 f_pos = Vec3::Zero();
+  Vec3 f_vel = Vec3::Zero();
+  Vec3 f_lof = Vec3::Zero();
+  Vec3 f_nei = Vec3::Zero();
+  Vec3 f_obs = Vec3::Zero();
+  Vec3 f_neg = Vec3::Zero();
+  int beta = 1;
+  int gamma = 0;
+  int leader_id = -1;  ///< local leader's UAV id, -1 if none in force
+  EvasionOutcome evasion;
+};
+
+class StarlingController final : public Controller {
+ public:
+  StarlingController(const StarlingParams& p, const ControllerContext& context);
+  Decision decide(const DecisionInput& in) override;
+  /// decide() with every term returned (no side effects beyond decide()'s).
+  Decision decide(const DecisionInput& in, StarlingTerms& terms);
+
+ private:
+  StarlingParams p_;
+  PredictionSettings prediction_;
+  std::vector<RotationLatch> latch_;  // per UAV id
+};
+
+}  // namespace starling

@@ -1,0 +1,74 @@
+#include "starling/control/local_following.hpp"
+
+#include <cmath>
+
+#include "starling/control/collective_pattern.hpp"
+
+namespace starling {
+
+Vec3 unit_or_zero(const Vec3& p) {
+  const double n = p.norm();
+  return n > 1e-12 ? Vec3(p / n) : Vec3::Zero();
+}
+
+double evaluation_index(double r, const Vec3& ui, const Vec3& uj, double c1, double c2, IndexForm form) {
+  const double closeness = c1 / r;
+  switch (form) {
+    case IndexForm::norm:
+      return closeness + c2 * (ui - uj).norm();
+    case IndexForm::one_minus_cos:
+      return closeness + c2 * (1.0 - ui.dot(uj));
+    case IndexForm::minus_dot:
+      return closeness - c2 * ui.dot(uj);
+  }
+  return closeness;
+}
+
+double local_order(const Vec3& qi, const Vec3& pi, std::span<const NeighbourBroadcast> neighbours, double R,
+                   bool include_self) {
+  Vec3 sum = include_self ? unit_or_zero(pi) : Vec3::Zero();
+  int count = 0;
+  for (const NeighbourBroadcast& n : neighbours) {
+    if (!in_neighbour_set(qi, n.q, R)) continue;
+    sum += unit_or_zero(n.p);
+    ++count;
+  }
+  // The printed denominator is N_i + 1 in both readings of A6.
+  return sum.norm() / static_cast<double>(count + 1);
+}
+
+double following_threshold(double phi, double alpha, ThresholdForm form) {
+  switch (form) {
+    case ThresholdForm::exp_neg:
+      return std::exp(-alpha * phi);
+    case ThresholdForm::exp_pos:
+      return std::exp(alpha * phi);
+    case ThresholdForm::exp_one_minus:
+      return std::exp(alpha * (1.0 - phi));
+  }
+  return 1.0;
+}
+
+LeaderChoice choose_local_leader(const SelfState& self, std::span<const NeighbourBroadcast> neighbours,
+                                 const StarlingParams& p, bool evading_only) {
+  LeaderChoice c;
+  c.phi = local_order(self.q, self.p, neighbours, p.R, p.local_order_includes_self);
+  c.threshold = following_threshold(c.phi, p.alpha, p.threshold_form);
+  const Vec3 ui = unit_or_zero(self.p);
+  for (std::size_t k = 0; k < neighbours.size(); ++k) {
+    const NeighbourBroadcast& n = neighbours[k];
+    if (evading_only && n.mode != Mode::evasion) continue;
+    const double r = (n.q - self.q).norm();
+    if (r > p.R || r < 1e-9) continue;  // outside (1), or coincident: no distance
+    const double index = evaluation_index(r, ui, unit_or_zero(n.p), p.c1, p.c2, p.index_form);
+    // Strictly greater: with neighbours sorted by id the smallest id wins ties.
+    if (c.neighbour < 0 || index > c.index) {
+      c.neighbour = static_cast<int>(k);
+      c.index = index;
+    }
+  }
+  if (c.neighbour >= 0 && c.index < c.threshold) c.neighbour = -1;  // trigger is max C_ij >= C*
+  return c;
+}
+
+}  // namespace starling

@@ -1,0 +1,66 @@
+#include "starling/control/starling_controller.hpp"
+
+#include <algorithm>
+
+#include "starling/control/collective_pattern.hpp"
+#include "starling/control/local_following.hpp"
+#include "starling/control/navigation.hpp"
+
+namespace starling {
+
+StarlingController::StarlingController(const StarlingParams& p, const ControllerContext& context)
+    : p_(p), prediction_(PredictionSettings::from(p, context.sensor_range)),
+      latch_(static_cast<std::size_t>(std::max(context.uav_count, 0))) {}
+
+Decision StarlingController::decide(const DecisionInput& in) {
+  StarlingTerms terms;
+  return decide(in, terms);
+}
+
+Decision StarlingController::decide(const DecisionInput& in, StarlingTerms& t) {
+  const SelfState& self = in.self;
+  // Evasion pattern (16)-(17), (5)-(8), (22). A UAV id outside the table
+  // (a controller used beyond its context) simply does not latch.
+  const std::size_t slot = static_cast<std::size_t>(self.id);
+  RotationLatch* latch = p_.c_r_latch && self.id >= 0 && slot < latch_.size() ? &latch_[slot] : nullptr;
+  t.evasion = evasion_pattern(p_, prediction_, self, in.obstacles, latch);
+  t.gamma = t.evasion.gamma ? 1 : 0;
+  t.f_obs = t.evasion.force;
+
+  // Collective pattern (3), (4).
+  t.f_pos = position_force(self.q, in.neighbours, p_.R, p_.d, p_.position_form, p_.position_direction);
+  t.f_vel = alignment_error(self.q, self.p, in.neighbours, p_.R, p_.alignment_normalise);
+
+  // Local-following pattern (9)-(13), within the scope of A7.
+  bool allowed = false;
+  switch (p_.lof_scope) {
+    case LofScope::near: allowed = t.evasion.near; break;
+    case LofScope::everywhere:
+    case LofScope::evading_leader_only: allowed = true; break;
+  }
+  t.beta = 1;
+  if (allowed && !in.neighbours.empty()) {
+    const LeaderChoice leader =
+        choose_local_leader(self, in.neighbours, p_, p_.lof_scope == LofScope::evading_leader_only);
+    if (leader.found()) {
+      const NeighbourBroadcast& l = in.neighbours[static_cast<std::size_t>(leader.neighbour)];
+      t.beta = 0;
+      t.leader_id = l.id;
+      t.f_lof = self.p - l.p;  // (13)
+    }
+  }
+
+  // (21); evaders drop the velocity term when A12 is on.
+  t.f_nei = p_.c3 * t.f_pos;
+  if (!(t.gamma && p_.evader_excludes_alignment))
+    t.f_nei -= p_.c4 * (t.beta ? t.f_vel : t.f_lof);
+
+  t.f_neg = navigation_force(self.q, self.p, in.leader, p_.c6, p_.c7, t.gamma == 1);  // (23)
+
+  Decision d;
+  d.u = t.f_nei + t.f_obs + t.f_neg;  // (20)
+  d.mode = t.gamma ? Mode::evasion : t.beta == 0 ? Mode::following : Mode::collective;
+  return d;
+}
+
+}  // namespace starling

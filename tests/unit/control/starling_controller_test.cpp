@@ -1,0 +1,170 @@
+#include "starling/control/starling_controller.hpp"
+
+#include <gtest/gtest.h>
+
+#include <vector>
+
+#include "starling/scenario/load_scenario.hpp"
+#include "starling/sim/simulation.hpp"
+
+namespace starling {
+namespace {
+
+ControllerContext context(int n = 16) {
+  ControllerContext c;
+  c.uav_count = n;
+  return c;
+}
+
+SelfState uav(int id, const Vec3& q, const Vec3& p) {
+  SelfState s;
+  s.id = id;
+  s.q = q;
+  s.p = p;
+  s.V = horizontal(p).norm();
+  s.psi = std::atan2(p.y(), p.x());
+  return s;
+}
+
+/// Ten neighbours flying like UAV 0 at (8, 0, 0); neighbour 7 has turned 90 degrees.
+std::vector<NeighbourBroadcast> flock_with_a_turned_neighbour() {
+  std::vector<NeighbourBroadcast> n;
+  for (int j = 1; j <= 10; ++j)
+    n.push_back({j, Vec3(0.0, 4.0 + 0.5 * j, 0.0), j == 7 ? Vec3(0, 8, 0) : Vec3(8, 0, 0), Mode::collective});
+  return n;
+}
+
+TEST(StarlingProfiles, DefaultIsCalibratedAndPresetsDiffer) {
+  StarlingParams defaults;
+  EXPECT_EQ(defaults.profiles().front(), "calibrated");
+  StarlingParams calibrated;
+  calibrated.apply_profile("literal");
+  calibrated.apply_profile("calibrated");
+  // Every key equal: compare through the resolved YAML of two scenarios.
+  const char* base = "duration: 1\nleader: {start: [0, 0, 0], velocity: [6, 6, 4]}\n";
+  const Scenario a = parse_scenario(std::string(base) + "controller: {type: starling}\n", "a");
+  const Scenario b = parse_scenario(std::string(base) + "controller: {type: starling, profile: calibrated}\n", "a");
+  EXPECT_EQ(scenario_to_yaml(a), scenario_to_yaml(b));
+  const auto& p = dynamic_cast<const StarlingParams&>(*a.controller.params);
+  EXPECT_EQ(p.geometry, PredictionGeometry::virtual_zone);
+  EXPECT_EQ(p.prediction, PredictionVelocity::relative_velocity);
+  EXPECT_EQ(p.evasion_form, EvasionForm::velocity);
+  EXPECT_DOUBLE_EQ(p.c5, 2.0);
+  EXPECT_TRUE(p.evader_excludes_alignment);
+  EXPECT_TRUE(p.c_r_latch);
+  EXPECT_EQ(calibrated.geometry, defaults.geometry);
+  EXPECT_EQ(calibrated.c5, defaults.c5);
+}
+
+TEST(StarlingProfiles, LiteralPresetAndKeysOverrideIt) {
+  const char* base = "duration: 1\nleader: {start: [0, 0, 0], velocity: [6, 6, 4]}\n";
+  const Scenario s =
+      parse_scenario(std::string(base) + "controller: {type: starling, profile: literal, c5: 3, lof_scope: everywhere}\n", "s");
+  const auto& p = dynamic_cast<const StarlingParams&>(*s.controller.params);
+  EXPECT_EQ(s.controller.profile, "literal");
+  EXPECT_EQ(p.geometry, PredictionGeometry::scope);
+  EXPECT_EQ(p.prediction, PredictionVelocity::heading);
+  EXPECT_EQ(p.evasion_form, EvasionForm::unit);
+  EXPECT_FALSE(p.evader_excludes_alignment);
+  EXPECT_DOUBLE_EQ(p.c5, 3.0);                  // key over preset
+  EXPECT_EQ(p.lof_scope, LofScope::everywhere);  // key over preset
+  // The resolved file reads back to the same parameters.
+  const Scenario again = parse_scenario(scenario_to_yaml(s), "again");
+  EXPECT_EQ(scenario_to_yaml(again), scenario_to_yaml(s));
+}
+
+TEST(StarlingController, TurnedNeighbourBecomesLocalLeaderNearAnObstacle) {
+  StarlingController c(StarlingParams{}, context());
+  const auto n = flock_with_a_turned_neighbour();
+  DecisionInput in;
+  in.self = uav(0, Vec3::Zero(), {8, 0, 0});
+  in.neighbours = n;
+  in.leader = {Vec3::Zero(), Vec3(8, 0, 0)};
+  // An obstacle behind, in sensor range but not in the collision cone: near, not evading.
+  ObstacleEstimate o;
+  o.track_id = 0;
+  o.center = {-20, 0};
+  o.radius = 10;
+  std::vector<ObstacleEstimate> obstacles = {o};
+  in.obstacles = obstacles;
+  StarlingTerms t;
+  const Decision d = c.decide(in, t);
+  EXPECT_EQ(t.gamma, 0);
+  EXPECT_EQ(t.beta, 0);
+  EXPECT_EQ(t.leader_id, 7);
+  EXPECT_EQ(d.mode, Mode::following);
+  EXPECT_NEAR((t.f_lof - Vec3(8, -8, 0)).norm(), 0.0, 1e-12);
+  // The following term steers toward the leader's velocity: u_y > 0 from -c4 f_lof.
+  EXPECT_GT(d.u.y(), 0.0);
+
+  // In free space (lof_scope near) the same flock stays collective.
+  in.obstacles = {};
+  const Decision free = c.decide(in, t = {});
+  EXPECT_EQ(t.beta, 1);
+  EXPECT_EQ(free.mode, Mode::collective);
+  // ... unless local-following is allowed everywhere.
+  StarlingParams everywhere;
+  everywhere.lof_scope = LofScope::everywhere;
+  StarlingController e(everywhere, context());
+  EXPECT_EQ(e.decide(in).mode, Mode::following);
+}
+
+TEST(StarlingController, EvasionSwitchesNavigationOffAndIsRecorded) {
+  StarlingController c(StarlingParams{}, context());
+  DecisionInput in;
+  in.self = uav(0, Vec3::Zero(), {8, 0, 0});
+  in.leader = {Vec3(-30, 0, 0), Vec3(8, 0, 0)};
+  ObstacleEstimate o;
+  o.track_id = 0;
+  o.center = {20, 1};
+  o.radius = 10;
+  std::vector<ObstacleEstimate> obstacles = {o};
+  in.obstacles = obstacles;
+  StarlingTerms t;
+  const Decision d = c.decide(in, t);
+  EXPECT_EQ(t.gamma, 1);
+  EXPECT_EQ(d.mode, Mode::evasion);
+  EXPECT_DOUBLE_EQ(t.f_neg.norm(), 0.0);
+  EXPECT_LT(t.evasion.c_r, 0);  // the centre is to the left: turn right, the shorter way
+  EXPECT_NEAR((d.u - t.f_obs).norm(), 0.0, 1e-12);  // no neighbours
+  in.obstacles = {};
+  c.decide(in, t = {});
+  EXPECT_EQ(t.gamma, 0);
+  EXPECT_NEAR((t.f_neg - Vec3(-30, 0, 0)).norm(), 0.0, 1e-12);  // -c6 (q - q_L)
+}
+
+TEST(StarlingController, IdenticalVelocitiesAtSpacingDGiveNoNeighbourForce) {
+  StarlingController c(StarlingParams{}, context());
+  std::vector<NeighbourBroadcast> n = {{1, Vec3(5, 0, 0), Vec3(8, 0, 0), Mode::collective}};
+  DecisionInput in;
+  in.self = uav(0, Vec3::Zero(), {8, 0, 0});
+  in.neighbours = n;
+  in.leader = {Vec3::Zero(), Vec3(8, 0, 0)};
+  StarlingTerms t;
+  const Decision d = c.decide(in, t);
+  EXPECT_NEAR(d.u.norm(), 0.0, 1e-12);
+}
+
+TEST(StarlingSwarm, OrderRisesAbove095Within15sWithoutObstacles) {
+  // The paper's random initial state (spec §2.7), 50 UAVs, the S1 leader, no obstacles.
+  const char* text = R"(
+name: free_flight
+duration: 15
+swarm:
+  count: 50
+  init: {x: [0, 10], y: [0, 10], h: [0, 10], speed: [0, 10], climb_rate: [0, 1], heading: [-1.5708, 1.5708]}
+controller: {type: starling}
+leader: {start: [0, 0, 0], velocity: [6, 6, 4]}
+)";
+  for (int seed : {1, 2, 3}) {
+    SCOPED_TRACE(seed);
+    Simulation sim(parse_scenario(text, "free_flight", {{"seed", std::to_string(seed)}}), 1);
+    const double start = sim.metrics().order;
+    while (sim.step_index() < sim.scenario().step_count()) sim.step();
+    EXPECT_LT(start, 0.95);
+    EXPECT_GT(sim.metrics().order, 0.95);
+  }
+}
+
+}  // namespace
+}  // namespace starling
