@@ -54,6 +54,21 @@ struct CollisionWorld::Impl {
   std::vector<std::unique_ptr<btCollisionObject>> obstacle_objects;  // physical, index = obstacle
   std::vector<std::unique_ptr<btCollisionObject>> zone_objects;      // inflated, index = obstacle
   std::vector<btVector3> aabb_min, aabb_max;  // physical obstacles, refreshed by sync()
+  std::vector<Vec3> centers;                  // of the obstacles at the synced time
+
+  /// Conservative culling test of the segment against the bounding circle
+  /// (cylinder, in the horizontal plane) or sphere; boxes rely on their AABB.
+  bool may_hit(std::size_t k, const Vec3& from, const Vec3& to) const {
+    const ObstacleSpec& o = specs[k];
+    if (o.shape == ShapeType::box) return true;
+    const bool planar = o.shape == ShapeType::cylinder;
+    Vec3 d = to - from, c = centers[k] - from;
+    if (planar) d.z() = c.z() = 0.0;
+    const double len2 = d.squaredNorm();
+    const double s = len2 > 0.0 ? std::clamp(c.dot(d) / len2, 0.0, 1.0) : 0.0;
+    const double reach = o.radius + 1e-6 * (1.0 + o.radius);  // slack for the tessellation's rounding
+    return (c - s * d).squaredNorm() <= reach * reach;
+  }
   btSphereShape uav_shape{0.5};
   std::vector<std::unique_ptr<btCollisionObject>> uav_objects;
 
@@ -119,8 +134,10 @@ void CollisionWorld::sync(double t, std::span<const Vec3> uav_positions) {
   tr.setIdentity();
   w.aabb_min.resize(w.specs.size());
   w.aabb_max.resize(w.specs.size());
+  w.centers.resize(w.specs.size());
   for (std::size_t i = 0; i < w.specs.size(); ++i) {
-    tr.setOrigin(to_bt(w.specs[i].center_at(t)));
+    w.centers[i] = w.specs[i].center_at(t);
+    tr.setOrigin(to_bt(w.centers[i]));
     w.obstacle_objects[i]->setWorldTransform(tr);
     w.zone_objects[i]->setWorldTransform(tr);
     w.obstacle_objects[i]->getCollisionShape()->getAabb(tr, w.aabb_min[i], w.aabb_max[i]);
@@ -152,27 +169,35 @@ void CollisionWorld::obstacles_near(const Vec3& p, double radius, std::vector<in
 
 RayHit CollisionWorld::cast_ray(const Vec3& from, const Vec3& to, std::span<const int> candidates) const {
   const Impl& w = *impl_;
+  const btVector3 a = to_bt(from), b = to_bt(to);
+  // Cull first: a ray that misses a candidate's bounding box (or, for round
+  // shapes, its bounding circle or sphere) cannot hit it. The survivors are
+  // cast nearest-entry first, and the walk stops at the first bound entered
+  // beyond the best hit so far.
+  thread_local std::vector<std::pair<double, int>> order;
+  order.clear();
+  for (int index : candidates) {
+    const auto k = static_cast<std::size_t>(index);
+    btScalar param = 1.0;
+    btVector3 normal;
+    if (!btRayAabb(a, b, w.aabb_min[k], w.aabb_max[k], param, normal)) continue;
+    if (!w.may_hit(k, from, to)) continue;
+    order.emplace_back(param, index);
+  }
+  std::sort(order.begin(), order.end());
   btTransform from_tr, to_tr;
   from_tr.setIdentity();
   to_tr.setIdentity();
-  from_tr.setOrigin(to_bt(from));
-  to_tr.setOrigin(to_bt(to));
+  from_tr.setOrigin(a);
+  to_tr.setOrigin(b);
   RayHit best;
   double best_fraction = 1.0;
-  for (int index : candidates) {
-    const auto k = static_cast<std::size_t>(index);
-    // A ray that misses the bounding box cannot hit the shape: skip the
-    // (much dearer) convex cast. This leaves only the rays of the sectors
-    // that can see the obstacle.
-    btScalar param = 1.0;
-    btVector3 normal;
-    if (!btRayAabb(from_tr.getOrigin(), to_tr.getOrigin(), w.aabb_min[k], w.aabb_max[k], param, normal)) continue;
-    if (param > best_fraction) continue;  // the box is entered beyond the best hit so far
-    const btCollisionObject* obj = w.obstacle_objects[k].get();
-    btCollisionWorld::ClosestRayResultCallback cb(from_tr.getOrigin(), to_tr.getOrigin());
+  for (const auto& [entry, index] : order) {
+    if (entry > best_fraction) break;
+    const btCollisionObject* obj = w.obstacle_objects[static_cast<std::size_t>(index)].get();
+    btCollisionWorld::ClosestRayResultCallback cb(a, b);
     btCollisionWorld::rayTestSingle(from_tr, to_tr, const_cast<btCollisionObject*>(obj), obj->getCollisionShape(),
                                     obj->getWorldTransform(), cb);
-    // Strictly closer wins; ties keep the lower index (candidates are sorted).
     if (cb.hasHit() && cb.m_closestHitFraction < best_fraction) {
       best_fraction = cb.m_closestHitFraction;
       best.hit = true;
