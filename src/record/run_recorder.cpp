@@ -14,17 +14,17 @@ void field(std::string& line, double v) {
 
 }  // namespace
 
-RunRecorder::RunRecorder(const std::filesystem::path& dir, const Scenario& scenario)
-    : dir_(dir),
-      scenario_(scenario),
-      trajectory_(dir / "trajectory.csv"),
-      leader_(dir / "leader.csv"),
-      obstacles_(dir / "obstacles.csv"),
-      metrics_(dir / "metrics.csv") {
-  trajectory_.write(std::string(kTrajectoryHeader) + "\n");
-  leader_.write(std::string(kLeaderHeader) + "\n");
-  obstacles_.write(std::string(kObstaclesHeader) + "\n");
-  metrics_.write(std::string(kMetricsHeader) + "\n");
+RunRecorder::RunRecorder(const std::filesystem::path& dir, const Scenario& scenario, bool record_series)
+    : dir_(dir), scenario_(scenario) {
+  if (!record_series) return;
+  trajectory_.emplace(dir / "trajectory.csv");
+  leader_.emplace(dir / "leader.csv");
+  obstacles_.emplace(dir / "obstacles.csv");
+  metrics_.emplace(dir / "metrics.csv");
+  trajectory_->write(std::string(kTrajectoryHeader) + "\n");
+  leader_->write(std::string(kLeaderHeader) + "\n");
+  obstacles_->write(std::string(kObstaclesHeader) + "\n");
+  metrics_->write(std::string(kMetricsHeader) + "\n");
 }
 
 std::string RunRecorder::trajectory_rows(const Simulation& sim) {
@@ -49,8 +49,9 @@ std::string RunRecorder::trajectory_rows(const Simulation& sim) {
 }
 
 void RunRecorder::record(const Simulation& sim) {
+  if (!trajectory_) return;
   const double t = sim.time();
-  trajectory_.write(trajectory_rows(sim));
+  trajectory_->write(trajectory_rows(sim));
 
   line_.clear();
   append_double(line_, t);
@@ -58,7 +59,7 @@ void RunRecorder::record(const Simulation& sim) {
   for (int k = 0; k < 3; ++k) field(line_, l.q[k]);
   for (int k = 0; k < 3; ++k) field(line_, l.p[k]);
   line_ += '\n';
-  leader_.write(line_);
+  leader_->write(line_);
 
   line_.clear();
   const auto clearances = sim.obstacle_clearances();
@@ -74,7 +75,7 @@ void RunRecorder::record(const Simulation& sim) {
     field(line_, clearances[k]);
     line_ += '\n';
   }
-  obstacles_.write(line_);
+  obstacles_->write(line_);
 
   const Metrics& m = sim.metrics();
   line_.clear();
@@ -84,14 +85,12 @@ void RunRecorder::record(const Simulation& sim) {
   for (int v : {m.obstacle_contacts, m.uav_contacts, m.virtual_zone_uavs, m.evading, m.following})
     line_ += ',' + std::to_string(v);
   line_ += '\n';
-  metrics_.write(line_);
+  metrics_->write(line_);
 }
 
 void RunRecorder::finish(const nlohmann::ordered_json& summary, const nlohmann::ordered_json& timing) {
-  trajectory_.commit();
-  leader_.commit();
-  obstacles_.commit();
-  metrics_.commit();
+  for (auto* f : {&trajectory_, &leader_, &obstacles_, &metrics_})
+    if (*f) (*f)->commit();
   write_file_atomically(dir_ / "scenario.yaml", scenario_to_yaml(scenario_));
   write_file_atomically(dir_ / "timing.json", timing.dump(2) + "\n");
   // summary.json last: its presence with "complete": true means the run finished.

@@ -4,6 +4,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <optional>
 
 #include "starling/common/errors.hpp"
 #include "starling/metrics/summary.hpp"
@@ -91,15 +92,17 @@ RunResult run_scenario(const Scenario& scenario, const RunOptions& options) {
   // Built first: a scenario that cannot be set up (e.g. UAVs that do not fit
   // in their initial box) fails before any directory or file is created.
   Simulation sim(scenario, options.threads);
-  prepare_output_dir(options.out_dir, options.force);
-  RunRecorder recorder(options.out_dir, scenario);
+  const bool write = !options.out_dir.empty();
+  if (write) prepare_output_dir(options.out_dir, options.force);
+  std::optional<RunRecorder> recorder;
+  if (write) recorder.emplace(options.out_dir, scenario, options.record_series);
   MetricsSummary stats;
   Progress progress(scenario, options.quiet);
   RunResult result;
 
   auto observe = [&] {
     stats.add(sim.metrics(), sim.in_zone());
-    if (sim.step_index() % scenario.record_every == 0) recorder.record(sim);
+    if (recorder && sim.step_index() % scenario.record_every == 0) recorder->record(sim);
     if (options.on_step) options.on_step(sim);
   };
   observe();
@@ -127,7 +130,8 @@ RunResult run_scenario(const Scenario& scenario, const RunOptions& options) {
                                    {"real_time_factor", result.wall_seconds > 0 ? result.time_reached / result.wall_seconds : 0.0},
                                    {"steps_per_second", result.wall_seconds > 0 ? result.steps / result.wall_seconds : 0.0},
                                    {"threads", options.threads}};
-  recorder.finish(make_summary(scenario, sim, stats, result), timing);
+  result.summary = make_summary(scenario, sim, stats, result);
+  if (recorder) recorder->finish(result.summary, timing);
   return result;
 }
 

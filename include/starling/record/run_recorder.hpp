@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <memory>
+#include <optional>
 
 #include <nlohmann/json.hpp>
 
@@ -23,8 +24,9 @@ inline constexpr const char* kMetricsHeader =
 
 class RunRecorder {
  public:
-  /// Opens the partial files in `dir` (which must exist).
-  RunRecorder(const std::filesystem::path& dir, const Scenario& scenario);
+  /// Opens the partial files in `dir` (which must exist). Without
+  /// `record_series` only the end-of-run files are written (no CSV series).
+  RunRecorder(const std::filesystem::path& dir, const Scenario& scenario, bool record_series = true);
   /// Appends one sample of the simulation's current state.
   void record(const Simulation& sim);
   /// Writes summary.json, timing.json and scenario.yaml and moves every file into place.
@@ -35,7 +37,7 @@ class RunRecorder {
  private:
   std::filesystem::path dir_;
   const Scenario& scenario_;
-  AtomicFile trajectory_, leader_, obstacles_, metrics_;
+  std::optional<AtomicFile> trajectory_, leader_, obstacles_, metrics_;
   std::string line_;
 };
 

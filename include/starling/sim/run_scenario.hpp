@@ -8,6 +8,8 @@
 #include <functional>
 #include <string>
 
+#include <nlohmann/json.hpp>
+
 #include "starling/scenario/scenario.hpp"
 
 namespace starling {
@@ -15,7 +17,11 @@ namespace starling {
 class Simulation;
 
 struct RunOptions {
-  std::filesystem::path out_dir;   ///< required
+  /// Where the files go. Empty: nothing is written (the summary is still returned).
+  std::filesystem::path out_dir;
+  /// Write the CSV series (trajectory, leader, obstacles, metrics); the
+  /// end-of-run files (summary.json, timing.json, scenario.yaml) are always written.
+  bool record_series = true;
   bool force = false;              ///< allow writing into a non-empty directory
   bool quiet = false;              ///< no progress line
   int threads = 1;                 ///< <= 0: all cores; results are identical for any value
@@ -33,6 +39,7 @@ struct RunResult {
   double time_reached = 0.0;  ///< s of simulated time in the records
   double wall_seconds = 0.0;
   std::int64_t steps = 0;
+  nlohmann::ordered_json summary;  ///< the content of summary.json (docs/FORMATS.md)
 };
 
 /// Refuses (InputError) a directory that exists, is not empty and !force;
