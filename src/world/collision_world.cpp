@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cassert>
+#include <cstdint>
 
 #include "world/surface_mesh.hpp"
 
@@ -21,9 +22,8 @@ constexpr int kGroupUav = 1 << 0;
 constexpr int kGroupObstacle = 1 << 1;
 constexpr int kGroupZone = 1 << 2;
 
-// User index encoding: UAVs are >= 0, obstacle objects encode -(index + 1).
+// User index encoding: UAVs are >= 0, obstacle objects -(index + 1).
 int obstacle_tag(int index) { return -(index + 1); }
-int obstacle_index(int tag) { return -tag - 1; }
 
 btVector3 to_bt(const Vec3& v) { return {v.x(), v.y(), v.z()}; }
 
@@ -55,6 +55,11 @@ struct CollisionWorld::Impl {
   std::vector<std::unique_ptr<btCollisionObject>> zone_objects;      // inflated, index = obstacle
   std::vector<btVector3> aabb_min, aabb_max;  // physical obstacles, refreshed by sync()
   std::vector<Vec3> centers;                  // of the obstacles at the synced time
+  // Bullet's dynamic AABB tree over the obstacles alone: the sensor's
+  // candidate query then never walks through the (many) UAV proxies that
+  // share the world's broadphase. Leaf data = obstacle index.
+  btDbvt obstacle_tree;
+  std::vector<btDbvtNode*> obstacle_leaves;
 
   /// Conservative culling test of the segment against the bounding circle
   /// (cylinder, in the horizontal plane) or sphere; boxes rely on their AABB.
@@ -141,6 +146,11 @@ void CollisionWorld::sync(double t, std::span<const Vec3> uav_positions) {
     w.obstacle_objects[i]->setWorldTransform(tr);
     w.zone_objects[i]->setWorldTransform(tr);
     w.obstacle_objects[i]->getCollisionShape()->getAabb(tr, w.aabb_min[i], w.aabb_max[i]);
+    btDbvtVolume volume = btDbvtVolume::FromMM(w.aabb_min[i], w.aabb_max[i]);
+    if (w.obstacle_leaves.size() <= i)
+      w.obstacle_leaves.push_back(w.obstacle_tree.insert(volume, reinterpret_cast<void*>(static_cast<std::intptr_t>(i))));
+    else if (w.specs[i].motion.type != MotionType::fixed)
+      w.obstacle_tree.update(w.obstacle_leaves[i], volume);
   }
   for (std::size_t i = 0; i < uav_positions.size(); ++i) {
     tr.setOrigin(to_bt(uav_positions[i]));
@@ -150,20 +160,17 @@ void CollisionWorld::sync(double t, std::span<const Vec3> uav_positions) {
 }
 
 void CollisionWorld::obstacles_near(const Vec3& p, double radius, std::vector<int>& out) const {
-  struct Collect final : btBroadphaseAabbCallback {
+  struct Collect final : btDbvt::ICollide {
     std::vector<int>* out;
-    bool process(const btBroadphaseProxy* proxy) override {
-      if (proxy->m_collisionFilterGroup & kGroupObstacle) {
-        const auto* obj = static_cast<const btCollisionObject*>(proxy->m_clientObject);
-        out->push_back(obstacle_index(obj->getUserIndex()));
-      }
-      return true;
+    void Process(const btDbvtNode* leaf) override {
+      out->push_back(static_cast<int>(reinterpret_cast<std::intptr_t>(leaf->data)));
     }
   } collect;
   out.clear();
   collect.out = &out;
   const Vec3 r = Vec3::Constant(radius);
-  impl_->broadphase.aabbTest(to_bt(p - r), to_bt(p + r), collect);
+  const btDbvtVolume query = btDbvtVolume::FromMM(to_bt(p - r), to_bt(p + r));
+  impl_->obstacle_tree.collideTV(impl_->obstacle_tree.m_root, query, collect);
   std::sort(out.begin(), out.end());  // canonical order, independent of the tree's layout
 }
 
