@@ -38,10 +38,12 @@ Metrics compute_metrics(const MetricsInput& in, std::vector<double>& per_obstacl
   const double inf = std::numeric_limits<double>::infinity();
   per_obstacle_clearance.assign(in.obstacles.size(), inf);
   m.min_obstacle_clearance = inf;
+  std::vector<Vec3> centers(in.obstacles.size());
+  for (std::size_t k = 0; k < in.obstacles.size(); ++k) centers[k] = in.obstacles[k].center_at(in.t);
   for (std::size_t i = 0; i < n; ++i) {
     double nearest = inf;
     for (std::size_t k = 0; k < in.obstacles.size(); ++k) {
-      const double d = in.obstacles[k].signed_distance(in.uavs[i].position, in.t);
+      const double d = in.obstacles[k].signed_distance_from(in.uavs[i].position, centers[k]);
       per_obstacle_clearance[k] = std::min(per_obstacle_clearance[k], d);
       nearest = std::min(nearest, d);
     }

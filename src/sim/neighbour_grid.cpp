@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 
 namespace starling {
 
@@ -52,15 +51,5 @@ void NeighbourGrid::query(int i, double radius, std::vector<int>& out) const {
   std::sort(out.begin(), out.end());
 }
 
-double NeighbourGrid::min_pair_distance() const {
-  double best2 = std::numeric_limits<double>::infinity();
-  std::vector<int> near;
-  for (std::size_t i = 0; i < points_.size(); ++i) {
-    query(static_cast<int>(i), cell_, near);
-    for (int j : near)
-      if (static_cast<std::size_t>(j) > i) best2 = std::min(best2, (points_[static_cast<std::size_t>(j)] - points_[i]).squaredNorm());
-  }
-  return std::sqrt(best2);
-}
 
 }  // namespace starling

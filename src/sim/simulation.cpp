@@ -6,7 +6,9 @@
 #include <oneapi/tbb/parallel_for.h>
 #include <oneapi/tbb/task_arena.h>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 #include "starling/common/errors.hpp"
@@ -72,8 +74,10 @@ Simulation::Simulation(const Scenario& scenario, int threads)
   next_.resize(n);
   next_modes_.resize(n);
   hits_.resize(n);
+  nearest_.resize(n);
   for (std::size_t i = 0; i < n; ++i) positions_[i] = uavs_[i].position;
   world_.sync(0.0, positions_);
+  communicate();
   evaluate();
 }
 
@@ -112,15 +116,21 @@ void Simulation::sense() {
 }
 
 void Simulation::communicate() {
-  // The grid was built over these positions by evaluate() at the end of the last step.
+  // Broadcasts of the state just reached; they are what every UAV decides
+  // from at the next step. The same neighbour query gives the metrics'
+  // nearest-neighbour distances, so the grid is searched once per step.
+  grid_.build(positions_);
   parallel_->for_each(uavs_.size(), [&](std::size_t i, Scratch& s) {
     grid_.query(static_cast<int>(i), scenario_.swarm.comm_range, s.neighbour_ids);
     auto& inbox = inbox_[i];
     inbox.clear();
+    double nearest2 = std::numeric_limits<double>::infinity();
     for (int j : s.neighbour_ids) {
       const UavState& o = uavs_[static_cast<std::size_t>(j)];
       inbox.push_back({j, o.position, velocity_vector(o), modes_[static_cast<std::size_t>(j)]});
+      nearest2 = std::min(nearest2, (o.position - positions_[i]).squaredNorm());
     }
+    nearest_[i] = std::sqrt(nearest2);
   });
 }
 
@@ -163,7 +173,6 @@ void Simulation::decide_and_integrate() {
 
 void Simulation::evaluate() {
   contacts_ = world_.check_contacts();
-  grid_.build(positions_);
   MetricsInput in;
   in.t = time();
   in.uavs = uavs_;
@@ -171,14 +180,13 @@ void Simulation::evaluate() {
   in.leader_position = leader_.reference().q;
   in.obstacles = scenario_.obstacles;
   in.contacts = &contacts_;
-  in.min_uav_distance = grid_.min_pair_distance();
+  in.min_uav_distance = *std::min_element(nearest_.begin(), nearest_.end());
   in.virtual_zone_clearance = scenario_.virtual_zone_clearance;
   metrics_ = compute_metrics(in, obstacle_clearance_);
 }
 
 void Simulation::step() {
   sense();
-  communicate();
   decide_and_integrate();
   leader_.advance(time(), scenario_.dt);
   if (!all_finite(leader_.reference().q) || !all_finite(leader_.reference().p))
@@ -187,6 +195,7 @@ void Simulation::step() {
   ++step_;
   for (std::size_t i = 0; i < uavs_.size(); ++i) positions_[i] = uavs_[i].position;
   world_.sync(time(), positions_);
+  communicate();
   evaluate();
 }
 

@@ -82,8 +82,7 @@ Vec3 ObstacleSpec::half_extents() const {
   return Vec3::Zero();
 }
 
-double ObstacleSpec::signed_distance(const Vec3& p, double t) const {
-  const Vec3 c = center_at(t);
+double ObstacleSpec::signed_distance_from(const Vec3& p, const Vec3& c) const {
   switch (shape) {
     case ShapeType::cylinder: {
       // Exact SDF of a finite capped cylinder about the vertical axis.

@@ -20,9 +20,6 @@ class NeighbourGrid {
   void build(std::span<const Vec3> points);
   /// Ids j != i with |p_j - p_i| <= radius (radius <= cell size), ascending.
   void query(int i, double radius, std::vector<int>& out) const;
-  /// Smallest pairwise distance, +inf for fewer than two points. Only pairs
-  /// closer than the cell size are found; farther minima report +inf.
-  double min_pair_distance() const;
 
  private:
   struct Entry {

@@ -2,8 +2,8 @@
 // One simulation run: the scenario (model, immutable), the state, and the
 // fixed step pipeline (docs/MODEL.md §2.6, STYLE "fixed, named step pipeline"):
 //
-//   sense -> communicate -> decide -> integrate -> advance leader/obstacles
-//   -> sync Bullet -> contact checks -> metrics
+//   sense -> decide -> integrate -> advance leader/obstacles -> sync Bullet
+//   -> communicate (broadcasts for the next step) -> contact checks -> metrics
 //
 // Every UAV decides from the same snapshot; phases run in parallel over UAVs
 // with each UAV writing only its own slot, so results never depend on the
@@ -88,6 +88,7 @@ class Simulation {
   std::vector<UavState> next_;
   std::vector<Mode> next_modes_;
   std::vector<LimitHits> hits_;
+  std::vector<double> nearest_;  ///< m, distance to the nearest neighbour within radio range (+inf if none)
 
   ContactReport contacts_;
   Metrics metrics_;

@@ -41,7 +41,9 @@ struct ObstacleSpec {
   /// Velocity of the centre at time t (m/s); piecewise constant.
   Vec3 velocity_at(double t) const;
   /// Signed distance from point p to the surface (negative inside), ground truth.
-  double signed_distance(const Vec3& p, double t) const;
+  double signed_distance(const Vec3& p, double t) const { return signed_distance_from(p, center_at(t)); }
+  /// The same with the centre already known (e.g. computed once per step).
+  double signed_distance_from(const Vec3& p, const Vec3& center) const;
   /// Radius of the horizontal cross-section seen at altitude h (0 if none);
   /// a box is described by its circumscribed circle.
   double cross_section_radius(double h, double t) const;

@@ -14,18 +14,15 @@ TEST(NeighbourGrid, AgreesWithBruteForce) {
   NeighbourGrid grid(15.0);
   grid.build(pts);
   std::vector<int> got;
-  double best = 1e9;
   for (int i = 0; i < 400; ++i) {
     grid.query(i, 15.0, got);
     std::vector<int> want;
     for (int j = 0; j < 400; ++j) {
       const double d = (pts[j] - pts[i]).norm();
       if (j != i && d <= 15.0) want.push_back(j);
-      if (j != i) best = std::min(best, d);
     }
     ASSERT_EQ(got, want) << "point " << i;
   }
-  EXPECT_DOUBLE_EQ(grid.min_pair_distance(), best);
 }
 
 TEST(NeighbourGrid, NegativeCoordinatesAndSinglePoint) {
@@ -35,7 +32,6 @@ TEST(NeighbourGrid, NegativeCoordinatesAndSinglePoint) {
   std::vector<int> got;
   grid.query(0, 5.0, got);
   EXPECT_TRUE(got.empty());
-  EXPECT_TRUE(std::isinf(grid.min_pair_distance()));
 }
 
 }  // namespace
