@@ -192,3 +192,33 @@ TEST(RunCommand, NumericalFaultStopsTheRunAndKeepsTheRecords) {
 
 }  // namespace
 }  // namespace starling
+
+namespace starling {
+namespace {
+
+TEST(RunCommand, MetricsAgreeWithTheRecordedTrajectories) {
+  const auto out = test::scratch_dir();
+  const auto r = test::run_cli({"run", test::source_path("scenarios/obstacle_dense.yaml").string(), "--out", out.string(),
+                                "--quiet", "--set", "duration=1", "--set", "swarm.count=10"});
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto traj = test::read_csv(out / "trajectory.csv");
+  const auto metrics = test::read_csv(out / "metrics.csv");
+  const auto leader = test::read_csv(out / "leader.csv");
+  // Recompute the t = 0 metrics from the first 10 trajectory rows.
+  std::vector<Vec3> q;
+  for (int i = 0; i < 10; ++i)
+    q.emplace_back(std::stod(traj.rows[i][2]), std::stod(traj.rows[i][3]), std::stod(traj.rows[i][4]));
+  double nearest = 1e9;
+  Vec3 centroid = Vec3::Zero();
+  for (int i = 0; i < 10; ++i) {
+    centroid += q[i] / 10.0;
+    for (int j = i + 1; j < 10; ++j) nearest = std::min(nearest, (q[i] - q[j]).norm());
+  }
+  const Vec3 ql(std::stod(leader.rows[0][1]), std::stod(leader.rows[0][2]), std::stod(leader.rows[0][3]));
+  EXPECT_NEAR(std::stod(metrics.rows[0][metrics.column("min_uav_distance")]), nearest, 1e-9);
+  EXPECT_NEAR(std::stod(metrics.rows[0][metrics.column("tracking_error")]), (centroid - ql).norm(), 1e-9);
+  EXPECT_NEAR(std::stod(metrics.rows[0][metrics.column("altitude_error")]), centroid.z() - ql.z(), 1e-9);
+}
+
+}  // namespace
+}  // namespace starling

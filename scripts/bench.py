@@ -1,0 +1,122 @@
+#!/usr/bin/env python3
+"""Measures the performance targets of docs/PERFORMANCE.md with the real CLI and
+writes bench/results.json. Standard library only.
+
+  python3 scripts/bench.py [--exe build/src/cli/starling] [--repeats 5] [--murmuration-seconds 5]
+
+Targets:
+  1. scenarios/obstacle_dense.yaml, whole run with recording: wall time, median of N.
+  2. scenarios/murmuration.yaml with 2 threads: real-time factor and peak memory.
+  3. cost per UAV-step from 100 to 10,000 UAVs at the same density (murmuration's
+     initial density, box scaled with the cube root of the count).
+  4. 1 vs 2 threads on target 2: speed-up, and byte-identical outputs.
+Each run's wall time is the run's own (timing.json), so process start-up is excluded.
+"""
+import argparse
+import filecmp
+import json
+import os
+import platform
+import resource
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+
+
+def run(exe, scenario, out, sets=(), threads=1):
+    args = [exe, "run", scenario, "--out", out, "--force", "--quiet", "--threads", str(threads)]
+    for s in sets:
+        args += ["--set", s]
+    before = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss
+    proc = subprocess.run(args, capture_output=True, text=True)
+    if proc.returncode != 0:
+        sys.exit(f"bench: {' '.join(args)} failed ({proc.returncode}):\n{proc.stderr}")
+    peak_kib = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss  # max over children so far
+    with open(os.path.join(out, "timing.json")) as f:
+        timing = json.load(f)
+    with open(os.path.join(out, "summary.json")) as f:
+        summary = json.load(f)
+    return timing, summary, max(before, peak_kib)
+
+
+def scaled_box(count, base_count=10000, base_side=170.0):
+    side = base_side * (count / base_count) ** (1.0 / 3.0)
+    return [f"swarm.count={count}", f"swarm.init.x=[{-side:.3f}, 0]", f"swarm.init.y=[{-side / 2:.3f}, {side / 2:.3f}]",
+            f"swarm.init.h=[20, {20 + side:.3f}]", f"leader.start=[{-side / 2:.3f}, 0, {20 + side / 2:.3f}]"]
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--exe", default=os.path.join(ROOT, "build/src/cli/starling"))
+    ap.add_argument("--repeats", type=int, default=5)
+    ap.add_argument("--murmuration-seconds", type=float, default=5.0, help="simulated seconds of the 10,000-UAV runs")
+    ap.add_argument("--out", default=os.path.join(ROOT, "bench/results.json"))
+    args = ap.parse_args()
+    work = tempfile.mkdtemp(prefix="starling-bench-")
+    scen = lambda name: os.path.join(ROOT, "scenarios", name + ".yaml")
+    results = {"machine": {"host": platform.node(), "cpus": os.cpu_count(), "platform": platform.platform()},
+               "date": time.strftime("%Y-%m-%d %H:%M:%S"),
+               "commit": subprocess.run(["git", "-C", ROOT, "rev-parse", "--short", "HEAD"], capture_output=True,
+                                        text=True).stdout.strip()}
+
+    # 1. The paper scenario, whole run with recording, single thread and 2 threads.
+    for threads in (1, 2):
+        walls = []
+        for k in range(args.repeats):
+            timing, summary, _ = run(args.exe, scen("obstacle_dense"), os.path.join(work, f"t1_{threads}_{k}"), threads=threads)
+            walls.append(timing["wall_seconds"])
+        steps = summary["steps"]
+        med = statistics.median(walls)
+        results[f"target1_obstacle_dense_threads{threads}"] = {
+            "wall_seconds_median": med, "wall_seconds_min": min(walls), "wall_seconds_max": max(walls),
+            "runs": len(walls), "steps_per_second": steps / med, "real_time_factor": summary["simulated_seconds"] / med,
+            "uav_steps_per_second": steps * summary["uav_count"] / med, "target_wall_seconds": 0.040}
+        print(f"target 1 ({threads} thread(s)): median {med:.3f} s for 40 s simulated "
+              f"({summary['simulated_seconds'] / med:.0f}x real time)", file=sys.stderr)
+
+    # 2 and 4. murmuration with 1 and 2 threads; outputs must be identical.
+    mur = {}
+    for threads in (1, 2):
+        out = os.path.join(work, f"mur_{threads}")
+        timing, summary, peak = run(args.exe, scen("murmuration"), out, [f"duration={args.murmuration_seconds}"], threads)
+        mur[threads] = (timing, summary, peak, out)
+        print(f"murmuration ({threads} thread(s)): {timing['real_time_factor']:.3f}x real time, "
+              f"peak RSS so far {peak / 1024:.0f} MiB", file=sys.stderr)
+    t2, s2, peak2, out2 = mur[2]
+    t1, _, _, out1 = mur[1]
+    identical = all(filecmp.cmp(os.path.join(out1, f), os.path.join(out2, f), shallow=False)
+                    for f in ("trajectory.csv", "metrics.csv", "obstacles.csv", "leader.csv", "summary.json"))
+    results["target2_murmuration_threads2"] = {
+        "simulated_seconds": s2["simulated_seconds"], "wall_seconds": t2["wall_seconds"],
+        "real_time_factor": t2["real_time_factor"], "steps_per_second": t2["steps_per_second"],
+        "uav_steps_per_second": t2["steps_per_second"] * s2["uav_count"], "peak_rss_mib": peak2 / 1024,
+        "target_real_time_factor": 2.0, "target_peak_rss_mib": 1024}
+    results["target4_threads"] = {"speedup_2_over_1": t1["wall_seconds"] / t2["wall_seconds"],
+                                  "outputs_identical": identical, "target_speedup": 1.7}
+
+    # 3. Cost per UAV-step over n at murmuration's density.
+    curve = []
+    for n in (100, 1000, 10000):
+        out = os.path.join(work, f"scale_{n}")
+        timing, summary, _ = run(args.exe, scen("murmuration"), out, scaled_box(n) + ["duration=2"], threads=1)
+        cost = timing["wall_seconds"] / (summary["steps"] * n)
+        curve.append({"uavs": n, "wall_seconds": timing["wall_seconds"], "seconds_per_uav_step": cost})
+        print(f"n = {n}: {cost * 1e6:.2f} us per UAV-step", file=sys.stderr)
+    results["target3_scaling"] = {"curve": curve,
+                                  "ratio_time_10000_over_1000": curve[2]["wall_seconds"] / curve[1]["wall_seconds"],
+                                  "target_ratio": 12}
+    os.makedirs(os.path.dirname(args.out), exist_ok=True)
+    tmp = args.out + ".partial"
+    with open(tmp, "w") as f:
+        json.dump(results, f, indent=2)
+        f.write("\n")
+    os.replace(tmp, args.out)
+    print(f"bench: wrote {args.out}", file=sys.stderr)
+
+
+if __name__ == "__main__":
+    main()
