@@ -1,2 +1,18 @@
-# Off-screen renderer (issue: OSMesa renderer). Empty until that work lands; the
-# option STARLING_BUILD_RENDER already selects it.
+# starling_render: the OSMesa off-screen renderer (docs/RENDERING.md).
+# System packages only: libosmesa6-dev, libtinyobjloader-dev, libstb-dev, zlib.
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)  # headers in /usr/include/stb, stb_truetype from libstb
+find_package(tinyobjloader REQUIRED)
+find_package(ZLIB REQUIRED)
+find_package(Threads REQUIRED)
+
+file(GLOB STARLING_RENDER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+add_library(starling_render STATIC ${STARLING_RENDER_SOURCES})
+target_include_directories(starling_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+                                            PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(starling_render
+  PUBLIC starling_core Threads::Threads
+  PRIVATE starling_flags PkgConfig::OSMESA PkgConfig::STB tinyobjloader::tinyobjloader ZLIB::ZLIB)
+target_compile_definitions(starling_render PRIVATE STARLING_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets")
+# stb_image_write's implementation is third-party code compiled in this one file: no warnings for it.
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/src/png_encode.cpp PROPERTIES COMPILE_OPTIONS "-w")

@@ -26,3 +26,14 @@ endfunction()
 starling_test_suite(starling_unit_tests unit unit)
 starling_test_suite(starling_integration_tests integration integration)
 starling_test_suite(starling_paper_tests paper paper)
+
+# The renderer's tests (tests/unit/render/, tests/integration/frames_test.cpp) need starling_render.
+if(TARGET starling_render)
+  target_link_libraries(starling_unit_tests PRIVATE starling_render)
+  target_link_libraries(starling_integration_tests PRIVATE starling_render)  # stb_image to decode frames
+  target_compile_definitions(starling_integration_tests PRIVATE STARLING_HAVE_RENDER=1)
+else()
+  get_target_property(unit_sources starling_unit_tests SOURCES)
+  list(FILTER unit_sources EXCLUDE REGEX "/unit/render/")
+  set_property(TARGET starling_unit_tests PROPERTY SOURCES ${unit_sources})
+endif()

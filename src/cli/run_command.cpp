@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "cli/commands.hpp"
+#include "cli/frame_output.hpp"
 #include "starling/scenario/load_scenario.hpp"
 #include "starling/sim/run_scenario.hpp"
 
@@ -26,6 +27,7 @@ struct RunArgs {
   bool force = false;
   bool quiet = false;
 } g_run;
+FrameArgs g_frames;  // --frames and the options beside it (docs/RENDERING.md)
 
 int run_command() {
   std::vector<Override> overrides;
@@ -43,14 +45,17 @@ int run_command() {
   options.stop = &g_stop;
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
+  RunFrames frames(g_frames, scenario, options.out_dir, g_run.force, g_run.quiet);
+  frames.attach(options);
 
   const RunResult r = run_scenario(scenario, options);
+  const int frames_code = frames.finish();
   switch (r.status) {
     case RunStatus::complete:
       if (!g_run.quiet)
         std::cerr << scenario.name << ": " << r.steps << " steps, " << r.time_reached << " s simulated in "
                   << r.wall_seconds << " s; outputs in " << options.out_dir.string() << "\n";
-      return kExitOk;
+      return frames_code;
     case RunStatus::interrupted:
       std::cerr << "interrupted: records up to t = " << r.time_reached << " s kept in " << options.out_dir.string()
                 << " (summary.json has \"complete\": false)\n";
@@ -77,6 +82,12 @@ void add_run_command(CLI::App& app) {
       ->check(CLI::Range(0, 1024));
   run->add_flag("--force,-f", g_run.force, "Write into a non-empty output directory");
   run->add_flag("--quiet,-q", g_run.quiet, "No progress output");
+#ifdef STARLING_HAVE_RENDER
+  run->add_option("--frames", g_frames.dir, "Write PNG frames of the run into DIR (docs/RENDERING.md)");
+  run->add_option("--watch-uav", g_frames.watch_uav, "Draw this UAV's ray fan in the frames")
+      ->check(CLI::NonNegativeNumber);
+  add_frame_options(*run, g_frames);
+#endif
   run->callback([] { set_exit_code(run_command()); });
 }
 
