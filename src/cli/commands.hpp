@@ -19,5 +19,7 @@ int exit_code();
 
 void add_run_command(CLI::App& app);
 void add_render_command(CLI::App& app);
+void add_plot_command(CLI::App& app);
+void add_compare_command(CLI::App& app);
 
 }  // namespace starling::cli

@@ -24,6 +24,8 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   add_run_command(app);
   add_render_command(app);
+  add_plot_command(app);
+  add_compare_command(app);
   try {
     app.parse(argc, argv);  // runs the chosen sub-command's callback
   } catch (const CLI::ParseError& e) {
