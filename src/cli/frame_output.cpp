@@ -65,13 +65,11 @@ RunFrames::~RunFrames() = default;
 void RunFrames::attach(RunOptions& options) {
   if (!impl_) return;
   Impl* impl = impl_.get();
+  // Watching a UAV's rays only keeps a copy of its fan; results never change.
+  options.watch_uav = impl->options.watch_uav;
   options.on_step = [impl](const Simulation& sim) {
     if (!impl->error.empty()) return;
     try {
-      // run_scenario owns the Simulation and lends it read-only. Watching a
-      // UAV's rays only keeps a copy of its fan and never changes results.
-      if (sim.step_index() == 0 && impl->options.watch_uav >= 0)
-        const_cast<Simulation&>(sim).watch_rays(impl->options.watch_uav);
       impl->frames->observe(sim);
     } catch (const InputError& e) {
       impl->error = e.what();

@@ -92,6 +92,7 @@ RunResult run_scenario(const Scenario& scenario, const RunOptions& options) {
   // Built first: a scenario that cannot be set up (e.g. UAVs that do not fit
   // in their initial box) fails before any directory or file is created.
   Simulation sim(scenario, options.threads);
+  if (options.watch_uav >= 0) sim.watch_rays(options.watch_uav);
   const bool write = !options.out_dir.empty();
   if (write) prepare_output_dir(options.out_dir, options.force);
   std::optional<RunRecorder> recorder;

@@ -27,6 +27,8 @@ struct RunOptions {
   int threads = 1;                 ///< <= 0: all cores; results are identical for any value
   /// Set asynchronously (e.g. by a signal handler) to stop the run early.
   const std::atomic<bool>* stop = nullptr;
+  /// Keep the full ray fan of this UAV for observers (the renderer's overlay); -1: none.
+  int watch_uav = -1;
   /// Called after the initial state and after every step (e.g. the frame writer).
   std::function<void(const Simulation&)> on_step;
 };
