@@ -14,6 +14,7 @@ option(STARLING_BUILD_RENDER "Build the OSMesa off-screen renderer" ON)
 option(STARLING_WERROR "Treat warnings in Starling's own code as errors" ON)
 option(STARLING_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
 option(STARLING_BUILD_BENCH "Build the Google Benchmark targets in bench/ (needs libbenchmark-dev)" ON)
+option(STARLING_MPI "Build the MPI driver of `starling sweep` (needs libopenmpi-dev)" OFF)
 option(STARLING_FUZZ "Build the libFuzzer targets (needs clang); instruments all of Starling" OFF)
 
 find_package(PkgConfig REQUIRED)
@@ -25,6 +26,9 @@ find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(TBB REQUIRED)
 pkg_check_modules(MUPARSER REQUIRED IMPORTED_TARGET muparser)
+if(STARLING_MPI)
+  find_package(MPI REQUIRED COMPONENTS CXX)
+endif()
 
 # Determinism: no FMA contraction, no fast-math, no -march=native (docs/MODEL.md, "Determinism").
 add_library(starling_flags INTERFACE)

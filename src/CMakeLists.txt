@@ -2,6 +2,12 @@
 file(GLOB_RECURSE STARLING_LIB_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 list(FILTER STARLING_LIB_SOURCES EXCLUDE REGEX "/cli/")
+# The sweep's MPI driver, or its stand-in without MPI (option STARLING_MPI).
+if(STARLING_MPI)
+  list(FILTER STARLING_LIB_SOURCES EXCLUDE REGEX "/sweep/mpi_stub\\.cpp$")
+else()
+  list(FILTER STARLING_LIB_SOURCES EXCLUDE REGEX "/sweep/mpi_sweep\\.cpp$")
+endif()
 
 add_library(starling_core STATIC ${STARLING_LIB_SOURCES})
 target_include_directories(starling_core PUBLIC ${PROJECT_SOURCE_DIR}/include
@@ -11,3 +17,6 @@ target_link_libraries(starling_core
   PRIVATE PkgConfig::BULLET PkgConfig::MUPARSER)
 target_compile_definitions(starling_core PUBLIC STARLING_VERSION="${PROJECT_VERSION}")
 
+if(STARLING_MPI)
+  target_link_libraries(starling_core PRIVATE MPI::MPI_CXX)
+endif()

@@ -18,5 +18,6 @@ void set_exit_code(int code);
 int exit_code();
 
 void add_run_command(CLI::App& app);
+void add_sweep_command(CLI::App& app);
 
 }  // namespace starling::cli

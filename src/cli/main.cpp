@@ -23,6 +23,7 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", std::string(STARLING_VERSION));
   app.require_subcommand(1);
   add_run_command(app);
+  add_sweep_command(app);
   try {
     app.parse(argc, argv);  // runs the chosen sub-command's callback
   } catch (const CLI::ParseError& e) {

@@ -1,0 +1,223 @@
+// The MPI driver (built with STARLING_MPI). Protocol, all on MPI_COMM_WORLD:
+//   worker -> 0  kRequest  (empty)          one per free worker thread
+//   worker -> 0  kResult   JSON {index,row} a finished run; also asks for the next
+//   0 -> worker  kAssign   uint64 index     run this (index into the run list)
+//   0 -> worker  kStop     (empty)          no more work for that thread slot
+//   worker -> 0  kDone     (empty)          every slot stopped and idle
+// Only each process's main thread calls MPI (MPI_THREAD_FUNNELED).
+
+#include <mpi.h>
+
+#include <chrono>
+#include <condition_variable>
+#include <cstdlib>
+#include <deque>
+#include <iostream>
+#include <mutex>
+#include <thread>
+
+#include "starling/common/errors.hpp"
+#include "starling/sweep/executor.hpp"
+#include "starling/sweep/mpi_sweep.hpp"
+
+namespace starling::sweep {
+
+namespace {
+
+enum Tag : int { kRequest = 1, kResult = 2, kAssign = 3, kStop = 4, kDone = 5, };
+
+void check(int rc, const char* what) {
+  if (rc == MPI_SUCCESS) return;
+  char text[MPI_MAX_ERROR_STRING];
+  int len = 0;
+  MPI_Error_string(rc, text, &len);
+  throw std::runtime_error(std::string(what) + ": " + std::string(text, static_cast<std::size_t>(len)));
+}
+
+void send_empty(int dest, int tag) { check(MPI_Send(nullptr, 0, MPI_BYTE, dest, tag, MPI_COMM_WORLD), "MPI_Send"); }
+
+void send_text(int dest, int tag, const std::string& text) {
+  check(MPI_Send(text.data(), static_cast<int>(text.size()), MPI_BYTE, dest, tag, MPI_COMM_WORLD), "MPI_Send");
+}
+
+/// Receives the message `status` describes (after a probe) as bytes.
+std::string receive(const MPI_Status& probed) {
+  int count = 0;
+  check(MPI_Get_count(&probed, MPI_BYTE, &count), "MPI_Get_count");
+  std::string data(static_cast<std::size_t>(count), '\0');
+  check(MPI_Recv(data.data(), count, MPI_BYTE, probed.MPI_SOURCE, probed.MPI_TAG, MPI_COMM_WORLD, MPI_STATUS_IGNORE),
+        "MPI_Recv");
+  return data;
+}
+
+/// Rank 0: hands out runs in execution order and records the rows.
+void coordinate(SweepSession& session, int size) {
+  const std::vector<const RunSpec*> todo = session.todo();
+  std::size_t next = 0;
+  int active = size - 1;
+  const auto* stop = session.options().stop;
+  while (active > 0) {
+    MPI_Status st;
+    check(MPI_Probe(MPI_ANY_SOURCE, MPI_ANY_TAG, MPI_COMM_WORLD, &st), "MPI_Probe");
+    const std::string data = receive(st);
+    if (st.MPI_TAG == kDone) {
+      --active;
+      continue;
+    }
+    if (st.MPI_TAG == kResult) {
+      const auto j = nlohmann::ordered_json::parse(data);
+      const std::size_t index = j.at("index").get<std::size_t>();
+      session.record(session.list().runs.at(index), row_from_json(j.at("row")));
+    }
+    // Every request and every result asks for the next run.
+    if (next < todo.size() && !(stop && stop->load())) {
+      const std::uint64_t index = todo[next++]->index;
+      check(MPI_Send(&index, 1, MPI_UINT64_T, st.MPI_SOURCE, kAssign, MPI_COMM_WORLD), "MPI_Send");
+    } else {
+      send_empty(st.MPI_SOURCE, kStop);
+    }
+  }
+}
+
+/// Ranks > 0: `jobs` threads run what rank 0 assigns.
+void work(const SweepSession& session, int rank, int jobs) {
+  std::mutex lock;
+  std::condition_variable wake;
+  std::deque<std::size_t> tasks;                      // assigned, not started
+  std::deque<std::pair<std::size_t, RunRow>> results;  // finished, not sent
+  bool closing = false;
+  const auto& options = session.options();
+
+  auto thread_main = [&] {
+    while (true) {
+      std::size_t index;
+      {
+        std::unique_lock<std::mutex> guard(lock);
+        wake.wait(guard, [&] { return closing || !tasks.empty(); });
+        if (tasks.empty()) return;
+        index = tasks.front();
+        tasks.pop_front();
+      }
+      const RunSpec& run = session.list().runs.at(index);
+      RunOneOptions one;
+      if (options.keep_runs) one.keep_dir = session.store().run_dir(run);
+      one.stop = options.stop;
+      RunRow row = run_one(session.spec(), run, one);
+      row.worker = "rank " + std::to_string(rank);
+      const std::lock_guard<std::mutex> guard(lock);
+      results.emplace_back(index, std::move(row));
+    }
+  };
+  std::vector<std::thread> threads;
+  for (int i = 0; i < jobs; ++i) threads.emplace_back(thread_main);
+
+  for (int i = 0; i < jobs; ++i) send_empty(0, kRequest);
+  int stops = 0, in_flight = 0;
+  while (stops < jobs || in_flight > 0) {
+    bool busy = false;
+    std::deque<std::pair<std::size_t, RunRow>> ready;
+    {
+      const std::lock_guard<std::mutex> guard(lock);
+      ready.swap(results);
+    }
+    for (auto& [index, row] : ready) {
+      const nlohmann::ordered_json j = {{"index", index}, {"row", row_to_json(row)}};
+      send_text(0, kResult, j.dump());
+      --in_flight;
+      busy = true;
+    }
+    int flag = 0;
+    MPI_Status st;
+    check(MPI_Iprobe(0, MPI_ANY_TAG, MPI_COMM_WORLD, &flag, &st), "MPI_Iprobe");
+    if (flag) {
+      busy = true;
+      if (st.MPI_TAG == kAssign) {
+        std::uint64_t index = 0;
+        check(MPI_Recv(&index, 1, MPI_UINT64_T, 0, kAssign, MPI_COMM_WORLD, MPI_STATUS_IGNORE), "MPI_Recv");
+        {
+          const std::lock_guard<std::mutex> guard(lock);
+          tasks.push_back(static_cast<std::size_t>(index));
+        }
+        ++in_flight;
+        wake.notify_one();
+      } else {
+        receive(st);
+        ++stops;
+      }
+    }
+    // Runs take seconds: polling every few milliseconds costs nothing.
+    if (!busy) std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
+  {
+    const std::lock_guard<std::mutex> guard(lock);
+    closing = true;
+  }
+  wake.notify_all();
+  for (auto& t : threads) t.join();
+  send_empty(0, kDone);
+}
+
+}  // namespace
+
+bool mpi_available() { return true; }
+
+bool mpi_launched() {
+  for (const char* v : {"OMPI_COMM_WORLD_SIZE", "PMIX_RANK", "PMI_RANK", "PMI_SIZE"})
+    if (std::getenv(v)) return true;
+  return false;
+}
+
+MpiSweepResult run_sweep_mpi(const SweepOptions& options) {
+  int provided = 0;
+  MPI_Init_thread(nullptr, nullptr, MPI_THREAD_FUNNELED, &provided);
+  // Errors come back as codes (thrown as exceptions) instead of aborting at once,
+  // so rank 0 can still report; see docs/SWEEPS.md for what a dead rank does.
+  MPI_Comm_set_errhandler(MPI_COMM_WORLD, MPI_ERRORS_RETURN);
+  int rank = 0, size = 1;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  MPI_Comm_size(MPI_COMM_WORLD, &size);
+  MpiSweepResult result;
+  result.writer = rank == 0;
+
+  if (size == 1) {
+    // A single rank is an ordinary threaded sweep.
+    MPI_Finalize();
+    result.outcome = run_sweep(options);
+    return result;
+  }
+
+  // Every rank validates the same file; rank 0 alone reports a problem.
+  std::optional<SweepSession> session;
+  std::string error;
+  try {
+    SweepOptions mine = options;
+    if (rank != 0) mine.quiet = true;
+    session.emplace(mine);
+    if (rank == 0) session->open_output();
+  } catch (const InputError& e) {
+    error = e.what();
+  }
+  // The workers start only if rank 0 (which also opened DIR) succeeded.
+  int ok = error.empty() ? 1 : 0, all_ok = 0;
+  MPI_Allreduce(&ok, &all_ok, 1, MPI_INT, MPI_MIN, MPI_COMM_WORLD);
+  if (!all_ok) {
+    MPI_Finalize();
+    if (rank == 0) throw InputError(error.empty() ? "another MPI rank could not read the sweep (see its messages)" : error);
+    if (!error.empty()) std::cerr << "rank " << rank << ": error: " << error << "\n";
+    result.exit_code = 2;
+    return result;
+  }
+
+  if (rank == 0) {
+    coordinate(*session, size);
+    MPI_Finalize();
+    result.outcome = session->finish();  // after MPI: plots fork gnuplot
+  } else {
+    work(*session, rank, options.jobs > 0 ? options.jobs : 1);
+    MPI_Finalize();
+    result.exit_code = options.stop && options.stop->load() ? 130 : 0;
+  }
+  return result;
+}
+
+}  // namespace starling::sweep
