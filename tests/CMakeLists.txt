@@ -26,3 +26,12 @@ endfunction()
 starling_test_suite(starling_unit_tests unit unit)
 starling_test_suite(starling_integration_tests integration integration)
 starling_test_suite(starling_paper_tests paper paper)
+
+# The MPI sweep against the threaded one (label mpi; needs mpirun from openmpi-bin).
+if(STARLING_MPI)
+  find_program(STARLING_MPIRUN mpirun REQUIRED)
+  add_test(NAME sweep_mpi_matches_threads
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/mpi/sweep_mpi_test.sh $<TARGET_FILE:starling> ${PROJECT_SOURCE_DIR}
+            ${CMAKE_CURRENT_BINARY_DIR}/sweep_mpi)
+  set_tests_properties(sweep_mpi_matches_threads PROPERTIES LABELS mpi TIMEOUT 300)
+endif()

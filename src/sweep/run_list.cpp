@@ -5,7 +5,7 @@
 
 #include "starling/config/yaml_map.hpp"
 #include "starling/control/controller_params.hpp"
-#include "starling/sim/simulation.hpp"
+#include "starling/sim/initial_state.hpp"
 
 namespace starling::sweep {
 
@@ -153,7 +153,7 @@ RunList build_run_list(const SweepSpec& spec) {
           o.push_back({"seed", std::to_string(spec.seeds.front())});
           const Scenario s = parse_scenario(base.text, base.path, o);
           resolved = scenario_to_yaml(s);
-          Simulation probe(s, 1);
+          draw_initial_states(s);  // the swarm must fit its initial box
         } catch (const InputError& e) {
           const auto c = find_culprit(spec, choice, applies, e.what());
           const std::string what = "rejected by " + base.path + " with controller " + controller + ": " + e.what();

@@ -217,17 +217,19 @@ SweepSpec parse_sweep_file(const std::string& text, const std::string& source, c
   SweepSpec spec;
   spec.file = source;
   spec.text = text;
-  if (!root.has("base")) root.fail("base", "missing: the scenario file(s) to sweep");
-  spec.bases = read_bases(source, dir, root.raw("base"));
-  if (root.has("controllers")) {
-    const YAML::Node c = root.raw("controllers");
-    spec.controllers_at = at(c);
-    spec.controllers = read_controllers(source, c);
-  }
-  spec.seeds = root.has("seeds") ? read_seeds(source, root.raw("seeds")) : std::vector<std::uint64_t>{1};
-  spec.grid = root.has("grid") ? read_grid(source, root.raw("grid")) : std::vector<GridAxis>{};
-  spec.set = root.has("set") ? read_set(source, root.raw("set"), spec.grid) : std::vector<FixedOverride>{};
+  // Every key is asked for first, so finish() can suggest any of them for a typo.
+  const YAML::Node base = root.raw("base"), controllers = root.raw("controllers"), seeds = root.raw("seeds"),
+                   grid = root.raw("grid"), set = root.raw("set");
   root.finish();
+  if (!base.IsDefined()) root.fail("base", "missing: the scenario file(s) to sweep");
+  spec.bases = read_bases(source, dir, base);
+  if (controllers.IsDefined()) {
+    spec.controllers_at = at(controllers);
+    spec.controllers = read_controllers(source, controllers);
+  }
+  spec.seeds = seeds.IsDefined() ? read_seeds(source, seeds) : std::vector<std::uint64_t>{1};
+  spec.grid = grid.IsDefined() ? read_grid(source, grid) : std::vector<GridAxis>{};
+  spec.set = set.IsDefined() ? read_set(source, set, spec.grid) : std::vector<FixedOverride>{};
 
   // Upper bound (before controller-specific keys collapse) against typos like seeds: 1000000000.
   double runs = double(spec.bases.size()) * double(std::max<std::size_t>(1, spec.controllers.size())) *
