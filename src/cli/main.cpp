@@ -26,6 +26,7 @@ int main(int argc, char** argv) {
   add_render_command(app);
   add_plot_command(app);
   add_compare_command(app);
+  add_sweep_command(app);
   try {
     app.parse(argc, argv);  // runs the chosen sub-command's callback
   } catch (const CLI::ParseError& e) {
