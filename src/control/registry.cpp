@@ -17,4 +17,21 @@ std::unique_ptr<ControllerParams> make_controller_params(std::string_view type) 
   return nullptr;
 }
 
+std::vector<std::string> parameter_keys(ControllerParams& params) {
+  struct KeyCollector final : ParamVisitor {
+    std::vector<std::string> keys;
+    void number(std::string_view k, double&, Bound, std::string_view) override { keys.emplace_back(k); }
+    void integer(std::string_view k, int&, Bound, std::string_view) override { keys.emplace_back(k); }
+    void flag(std::string_view k, bool&, std::string_view) override { keys.emplace_back(k); }
+    void choice(std::string_view k, int&, std::span<const std::string_view>, std::string_view) override {
+      keys.emplace_back(k);
+    }
+    void interval(std::string_view k, Interval&, Bound, std::string_view) override { keys.emplace_back(k); }
+    using ParamVisitor::choice;
+  } collect;
+  params.visit(collect);
+  if (!params.profiles().empty()) collect.keys.emplace_back("profile");
+  return collect.keys;
+}
+
 }  // namespace starling

@@ -236,24 +236,6 @@ LeaderConfig read_leader(YamlMap& m) {
   return l;
 }
 
-/// Every key a controller's parameters read, including "profile" where it has presets.
-std::vector<std::string> parameter_keys(ControllerParams& params) {
-  struct KeyCollector final : ParamVisitor {
-    std::vector<std::string> keys;
-    void number(std::string_view k, double&, Bound, std::string_view) override { keys.emplace_back(k); }
-    void integer(std::string_view k, int&, Bound, std::string_view) override { keys.emplace_back(k); }
-    void flag(std::string_view k, bool&, std::string_view) override { keys.emplace_back(k); }
-    void choice(std::string_view k, int&, std::span<const std::string_view>, std::string_view) override {
-      keys.emplace_back(k);
-    }
-    void interval(std::string_view k, Interval&, Bound, std::string_view) override { keys.emplace_back(k); }
-    using ParamVisitor::choice;
-  } collect;
-  params.visit(collect);
-  if (!params.profiles().empty()) collect.keys.emplace_back("profile");
-  return collect.keys;
-}
-
 ControllerConfig read_controller(YamlMap& m) {
   ControllerConfig c;
   const auto types = controller_types();

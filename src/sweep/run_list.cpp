@@ -11,29 +11,11 @@ namespace starling::sweep {
 
 namespace {
 
-/// Collects the key names a ParamVisitor struct lists.
-class KeyCollector final : public ParamVisitor {
- public:
-  std::vector<std::string> keys;
-  void number(std::string_view k, double&, Bound, std::string_view) override { keys.emplace_back(k); }
-  void integer(std::string_view k, int&, Bound, std::string_view) override { keys.emplace_back(k); }
-  void flag(std::string_view k, bool&, std::string_view) override { keys.emplace_back(k); }
-  void choice(std::string_view k, int&, std::span<const std::string_view>, std::string_view) override {
-    keys.emplace_back(k);
-  }
-  void interval(std::string_view k, Interval&, Bound, std::string_view) override { keys.emplace_back(k); }
-  using ParamVisitor::choice;
-};
-
 bool is_controller_key(const std::string& key) { return key.rfind("controller.", 0) == 0; }
 
 std::vector<std::string> controller_keys(const std::string& type) {
   auto params = make_controller_params(type);
-  if (!params) return {};
-  KeyCollector c;
-  params->visit(c);
-  if (!params->profiles().empty()) c.keys.emplace_back("profile");
-  return c.keys;
+  return params ? parameter_keys(*params) : std::vector<std::string>{};
 }
 
 /// The sweep-file entry an InputError from the loader is about: the override

@@ -36,6 +36,10 @@ class ControllerParams {
   virtual std::unique_ptr<Controller> make(const ControllerContext& context) const = 0;
 };
 
+/// Every key a controller's parameters read (ParamVisitor order), plus
+/// "profile" where the type has presets.
+std::vector<std::string> parameter_keys(ControllerParams& params);
+
 /// Known controller type names, in documentation order.
 std::vector<std::string_view> controller_types();
 /// Default-valued parameters of a type, or nullptr if the name is unknown.
