@@ -24,6 +24,7 @@ struct SweepArgs {
   bool keep_runs = false;
   bool no_plots = false;
   bool quiet = false;
+  double mpi_timeout = 60.0;
 } g_sweep;
 
 int sweep_command() {
@@ -35,6 +36,7 @@ int sweep_command() {
   options.plots = !g_sweep.no_plots;
   options.quiet = g_sweep.quiet;
   options.stop = &g_stop;
+  options.mpi_timeout_seconds = g_sweep.mpi_timeout;
   std::signal(SIGINT, on_sweep_signal);
   std::signal(SIGTERM, on_sweep_signal);
 
@@ -77,6 +79,10 @@ void add_sweep_command(CLI::App& app) {
   cmd->add_flag("--keep-runs", g_sweep.keep_runs, "Keep every run's full outputs (trajectories) in DIR/runs/<run_id>/");
   cmd->add_flag("--no-plots", g_sweep.no_plots, "Do not draw the figures (gnuplot)");
   cmd->add_flag("--quiet,-q", g_sweep.quiet, "No progress bar");
+  cmd->add_option("--mpi-timeout", g_sweep.mpi_timeout,
+                  "MPI: seconds without a word from a worker rank before its runs in flight are reported lost "
+                  "(default 60; matters only with mpirun --enable-recovery)")
+      ->check(CLI::Range(5.0, 1e6));
   cmd->callback([] { set_exit_code(sweep_command()); });
 }
 

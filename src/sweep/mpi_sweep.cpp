@@ -4,16 +4,25 @@
 //   0 -> worker  kAssign   uint64 index     run this (index into the run list)
 //   0 -> worker  kStop     (empty)          no more work for that thread slot
 //   worker -> 0  kDone     (empty)          every slot stopped and idle
+//   worker -> 0  kAlive    (empty)          heartbeat, every kHeartbeat
 // Only each process's main thread calls MPI (MPI_THREAD_FUNNELED).
+//
+// A worker not heard from for SweepOptions::mpi_timeout is taken for dead:
+// its runs in flight become `lost` rows and it is sent nothing more. This only
+// matters when the launcher keeps the job alive after a rank died (OpenMPI:
+// `mpirun --enable-recovery`); by default mpirun ends the whole job instead.
 
 #include <mpi.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <condition_variable>
 #include <cstdlib>
 #include <deque>
 #include <iostream>
 #include <mutex>
+#include <set>
 #include <thread>
 
 #include "starling/common/errors.hpp"
@@ -24,7 +33,10 @@ namespace starling::sweep {
 
 namespace {
 
-enum Tag : int { kRequest = 1, kResult = 2, kAssign = 3, kStop = 4, kDone = 5, };
+enum Tag : int { kRequest = 1, kResult = 2, kAssign = 3, kStop = 4, kDone = 5, kAlive = 6 };
+
+using Clock = std::chrono::steady_clock;
+constexpr auto kHeartbeat = std::chrono::seconds(2);
 
 void check(int rc, const char* what) {
   if (rc == MPI_SUCCESS) return;
@@ -54,24 +66,62 @@ std::string receive(const MPI_Status& probed) {
 void coordinate(SweepSession& session, int size) {
   const std::vector<const RunSpec*> todo = session.todo();
   std::size_t next = 0;
-  int active = size - 1;
   const auto* stop = session.options().stop;
-  while (active > 0) {
+  const auto timeout = std::chrono::duration<double>(session.options().mpi_timeout_seconds);
+  struct Worker {
+    bool active = true;
+    Clock::time_point heard;
+    std::set<std::size_t> in_flight;  // run indices
+  };
+  std::vector<Worker> workers(static_cast<std::size_t>(size));
+  workers[0].active = false;
+  for (auto& w : workers) w.heard = Clock::now();
+  auto active = [&] {
+    return std::any_of(workers.begin(), workers.end(), [](const Worker& w) { return w.active; });
+  };
+  while (active()) {
+    int flag = 0;
     MPI_Status st;
-    check(MPI_Probe(MPI_ANY_SOURCE, MPI_ANY_TAG, MPI_COMM_WORLD, &st), "MPI_Probe");
+    check(MPI_Iprobe(MPI_ANY_SOURCE, MPI_ANY_TAG, MPI_COMM_WORLD, &flag, &st), "MPI_Iprobe");
+    if (!flag) {
+      // Nothing to do: look for silent workers, then wait a little.
+      for (std::size_t r = 1; r < workers.size(); ++r) {
+        Worker& w = workers[r];
+        if (!w.active || Clock::now() - w.heard < timeout) continue;
+        std::fprintf(stderr, "\nrank %zu not heard from for %.0f s: taken for dead; its %zu runs in flight are lost\n",
+                     r, timeout.count(), w.in_flight.size());
+        for (std::size_t index : w.in_flight) {
+          RunRow row;
+          row.status = RowStatus::lost;
+          row.message = "MPI rank " + std::to_string(r) + " went away during the run";
+          row.worker = "rank " + std::to_string(r);
+          session.record(session.list().runs.at(index), std::move(row));
+        }
+        w.in_flight.clear();
+        w.active = false;
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+      continue;
+    }
     const std::string data = receive(st);
+    Worker& w = workers.at(static_cast<std::size_t>(st.MPI_SOURCE));
+    w.heard = Clock::now();
+    if (!w.active) continue;  // a worker declared dead that was only slow: ignore it
+    if (st.MPI_TAG == kAlive) continue;
     if (st.MPI_TAG == kDone) {
-      --active;
+      w.active = false;
       continue;
     }
     if (st.MPI_TAG == kResult) {
       const auto j = nlohmann::ordered_json::parse(data);
       const std::size_t index = j.at("index").get<std::size_t>();
+      w.in_flight.erase(index);
       session.record(session.list().runs.at(index), row_from_json(j.at("row")));
     }
     // Every request and every result asks for the next run.
     if (next < todo.size() && !(stop && stop->load())) {
       const std::uint64_t index = todo[next++]->index;
+      w.in_flight.insert(static_cast<std::size_t>(index));
       check(MPI_Send(&index, 1, MPI_UINT64_T, st.MPI_SOURCE, kAssign, MPI_COMM_WORLD), "MPI_Send");
     } else {
       send_empty(st.MPI_SOURCE, kStop);
@@ -113,8 +163,13 @@ void work(const SweepSession& session, int rank, int jobs) {
 
   for (int i = 0; i < jobs; ++i) send_empty(0, kRequest);
   int stops = 0, in_flight = 0;
+  auto last_sent = Clock::now();
   while (stops < jobs || in_flight > 0) {
     bool busy = false;
+    if (Clock::now() - last_sent >= kHeartbeat) {
+      send_empty(0, kAlive);
+      last_sent = Clock::now();
+    }
     std::deque<std::pair<std::size_t, RunRow>> ready;
     {
       const std::lock_guard<std::mutex> guard(lock);
@@ -123,6 +178,7 @@ void work(const SweepSession& session, int rank, int jobs) {
     for (auto& [index, row] : ready) {
       const nlohmann::ordered_json j = {{"index", index}, {"row", row_to_json(row)}};
       send_text(0, kResult, j.dump());
+      last_sent = Clock::now();
       --in_flight;
       busy = true;
     }

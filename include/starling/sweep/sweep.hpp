@@ -24,6 +24,9 @@ struct SweepOptions {
   bool plots = true;
   bool quiet = false;                       ///< no progress bar
   const std::atomic<bool>* stop = nullptr;  ///< SIGINT/SIGTERM: finish nothing new, keep what is done
+  /// MPI only: s without a message (workers send one every 2 s) after which
+  /// rank 0 takes a worker for dead and reports its runs in flight as lost.
+  double mpi_timeout_seconds = 60.0;
 };
 
 struct SweepOutcome {
