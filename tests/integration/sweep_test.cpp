@@ -173,6 +173,22 @@ TEST(SweepCommand, KilledAndRestartedGivesTheSameFiles) {
   EXPECT_EQ(read_text(whole / "aggregate.csv"), read_text(resumed / "aggregate.csv"));
 }
 
+TEST(SweepCommand, KeepRunsKeepsEachRunsOwnOutputs) {
+  const auto dir = scratch_dir();
+  const auto file = dir / "one.yaml";
+  std::ofstream(file) << "base: " << source_path("scenarios/dynamic_threat.yaml").string() << "\n"
+                      << "set: {duration: 1, swarm.count: 4}\n";
+  const auto out = dir / "out";
+  const auto r = run_cli({"sweep", file.string(), "--out", out.string(), "--keep-runs", "--quiet"});
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto runs = read_csv(out / "runs.csv");
+  ASSERT_EQ(runs.rows.size(), 1u);
+  const auto kept = out / "runs" / runs.rows[0][runs.column("run_id")];
+  EXPECT_TRUE(std::filesystem::exists(kept / "trajectory.csv"));
+  EXPECT_EQ(test::read_json(kept / "summary.json")["steps"], 40);
+  EXPECT_FALSE(std::filesystem::exists(out / "plots"));  // no grid, no figures
+}
+
 TEST(SweepCommand, BadInputIsRefusedBeforeAnyRun) {
   const auto dir = scratch_dir();
   const auto file = dir / "bad.yaml";
