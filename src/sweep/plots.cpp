@@ -174,7 +174,7 @@ std::vector<std::filesystem::path> write_plots(const std::filesystem::path& dir,
          << "set output " << quote(partial) << "\n"
          << "set datafile missing \"NaN\"\n"
          << "set style fill transparent solid 0.2 noborder\n"
-         << "set key top left font \",8\"\n"
+         << "set key top left opaque font \",8\"\n"
          << "set grid\n"
          << "set xlabel " << quote(axis.key) << "\n"
          << "set offsets graph 0.05, graph 0.05, graph 0.05, graph 0.05\n";
