@@ -201,7 +201,12 @@ std::vector<std::filesystem::path> write_plots(const std::filesystem::path& dir,
       gp << "unset multiplot\n";
       write_file_atomically(plots / (stem + ".dat"), data);
       write_file_atomically(plots / (stem + ".gp"), gp.str());
-      run_gnuplot(plots, stem + ".gp", plots / ".gnuplot.log");
+      try {
+        run_gnuplot(plots, stem + ".gp", plots / ".gnuplot.log");
+      } catch (const PlotError&) {
+        std::filesystem::remove(plots / partial, ec);  // never leave a half-drawn figure
+        throw;
+      }
       std::filesystem::rename(plots / partial, plots / png, ec);
       if (ec) throw PlotError((plots / png).string() + ": cannot rename into place: " + ec.message());
       written.push_back(plots / png);
