@@ -205,6 +205,7 @@ std::vector<std::filesystem::path> write_plots(const std::filesystem::path& dir,
         run_gnuplot(plots, stem + ".gp", plots / ".gnuplot.log");
       } catch (const PlotError&) {
         std::filesystem::remove(plots / partial, ec);  // never leave a half-drawn figure
+        std::filesystem::remove(plots / ".gnuplot.log", ec);  // its text is in the message
         throw;
       }
       std::filesystem::rename(plots / partial, plots / png, ec);
