@@ -145,6 +145,38 @@ TEST(StarlingController, IdenticalVelocitiesAtSpacingDGiveNoNeighbourForce) {
   EXPECT_NEAR(d.u.norm(), 0.0, 1e-12);
 }
 
+TEST(StarlingController, DecisionsDoNotDependOnTheOrderUavsAreDecidedIn) {
+  // Each UAV's latched c_r is its own: deciding UAV 1 between two decisions of
+  // UAV 0 changes nothing for UAV 0.
+  ObstacleEstimate o;
+  o.track_id = 3;
+  o.center = {20, 0};
+  o.radius = 10;
+  std::vector<ObstacleEstimate> obstacles = {o};
+  auto input = [&](int id, double heading_deg) {
+    DecisionInput in;
+    const double a = heading_deg * kPi / 180.0;
+    in.self = uav(id, Vec3::Zero(), {8 * std::cos(a), 8 * std::sin(a), 0});
+    in.obstacles = obstacles;
+    return in;
+  };
+  StarlingController a(StarlingParams{}, context()), b(StarlingParams{}, context());
+  const Decision a0 = a.decide(input(0, 5));
+  const Decision a1 = a.decide(input(1, -5));
+  const Decision a0_again = a.decide(input(0, -5));  // latched: still turning left
+  const Decision b1 = b.decide(input(1, -5));
+  const Decision b0 = b.decide(input(0, 5));
+  const Decision b0_again = b.decide(input(0, -5));
+  EXPECT_EQ(a0.u, b0.u);
+  EXPECT_EQ(a1.u, b1.u);
+  EXPECT_EQ(a0_again.u, b0_again.u);
+  StarlingTerms t;
+  StarlingController c(StarlingParams{}, context());
+  c.decide(input(0, 5));
+  c.decide(input(0, -5), t);
+  EXPECT_EQ(t.evasion.c_r, 1);
+}
+
 TEST(StarlingSwarm, OrderRisesAbove095Within15sWithoutObstacles) {
   // The paper's random initial state (spec §2.7), 50 UAVs, the S1 leader, no obstacles.
   const char* text = R"(
