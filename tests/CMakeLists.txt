@@ -17,9 +17,14 @@ function(starling_test_suite name dir label)
     STARLING_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     STARLING_EXE="$<TARGET_FILE:starling>")
   add_dependencies(${name} starling)
+  # The paper tests share cached runs on disk: run them one at a time.
+  set(serial FALSE)
+  if(label STREQUAL "paper")
+    set(serial TRUE)
+  endif()
   gtest_discover_tests(${name}
     WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
-    PROPERTIES LABELS ${label}
+    PROPERTIES LABELS ${label} RUN_SERIAL ${serial}
     DISCOVERY_TIMEOUT 120)
 endfunction()
 

@@ -69,7 +69,11 @@ TEST(ObstacleDense, DISABLED_Claim2BaselineWorse) { expect_claim("obstacle_dense
 // (perception defect); oracle holds (0.971 vs 0.927, 0.9915 vs 0.9742); gated
 // perception holds (0.922 vs 0.899, 0.975 vs 0.972).
 TEST(ObstacleDense, DISABLED_Claim3Order) { expect_claim("obstacle_dense", 3); }
-TEST(ObstacleDense, Claim4Tracking) { expect_claim("obstacle_dense", 4); }
+// Fails at commit 6b63c00 (ctest run of the whole suite, raycast, seeds 1-5):
+// starling ends 7.28 14.75 11.46 9.58 4.34 m from the leader (all within 15 m),
+// but the Olfati-Saber baseline ends 34.84 41.53 25.15 36.91 29.40 m from it,
+// so "both swarms end within 15 m" does not hold.
+TEST(ObstacleDense, DISABLED_Claim4Tracking) { expect_claim("obstacle_dense", 4); }
 // Verdicts differ because claims 2 and 3 differ (above); claim 4 also differs:
 // oracle starling ends 15.09 14.34 13.28 12.74 14.61 m from the leader (seed 1
 // over 15 m), raycast 9.55 7.13 11.60 9.04 5.23 m.
@@ -109,7 +113,10 @@ TEST(StaticAndDynamic, DISABLED_Claim2BaselineWorse) { expect_claim("static_and_
 // Raycast: window order min 0.550 vs 0.546 but mean 0.946 vs 0.979 (gated:
 // 0.620 vs 0.579, 0.963 vs 0.976). Oracle holds (0.748 vs 0.399, 0.978 vs 0.968).
 TEST(StaticAndDynamic, DISABLED_Claim3Order) { expect_claim("static_and_dynamic", 3); }
-TEST(StaticAndDynamic, Claim4Tracking) { expect_claim("static_and_dynamic", 4); }
+// Fails at commit 6b63c00 (ctest run of the whole suite, raycast, seeds 1-5):
+// starling ends 0.68 0.68 0.64 0.68 0.64 m from the leader, the Olfati-Saber
+// baseline 53.39 26.19 30.53 42.65 49.18 m, so "both within 15 m" does not hold.
+TEST(StaticAndDynamic, DISABLED_Claim4Tracking) { expect_claim("static_and_dynamic", 4); }
 // Differs on claims 2 and 3 (above), with and without gated perception.
 TEST(StaticAndDynamic, DISABLED_Claim5OracleGivesTheSameVerdicts) { expect_same_verdicts_with_oracle("static_and_dynamic"); }
 
