@@ -157,7 +157,7 @@ std::vector<GridAxis> read_grid(const std::string& source, const YAML::Node& n) 
     const std::string kp = "grid." + axis.key;
     for (const auto& g : grid)
       if (g.key == axis.key) fail(source, it->first, kp, "key listed twice");
-    const YAML::Node& values = it->second;
+    const YAML::Node values = it->second;  // a copy: it->second is a temporary
     if (!values.IsSequence() || values.size() == 0) fail(source, values, kp, "expected a non-empty list of values");
     for (std::size_t i = 0; i < values.size(); ++i) {
       const YAML::Node& v = values[i];
