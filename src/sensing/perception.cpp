@@ -59,7 +59,7 @@ CircleEstimate estimate_circle(std::span<const Vec2> points, const Vec2& viewpoi
     // absurdly larger than the arc (collinear hits on a box face), and the
     // viewpoint outside the circle.
     if (std::isfinite(r) && r > 0.0 && r < 20.0 * std::max(spread, 1e-9) && (viewpoint - c).norm() > r) {
-      return {c, r};
+      return {c, r, true};
     }
   }
   return from_extent(points, viewpoint, ray_spacing);
@@ -90,16 +90,30 @@ void Perception::update_from_rays(double t, const Vec3& position, std::span<cons
     track.estimate.center = circle.center;
     track.estimate.radius = circle.radius;
     track.estimate.hits = static_cast<int>(points.size());
-    // Velocity: finite difference against the previous reading, exponentially
+    // Velocity: finite difference of fitted centres only, exponentially
     // smoothed; the first difference is taken as is (no bias toward zero).
+    // Angular-extent centres (1-2 hits, or a rejected fit) are metres off, and
+    // differencing one against a fit makes a static obstacle look fast.
+    // Between fits the velocity is held.
     auto prev = std::lower_bound(tracks_.begin(), tracks_.end(), object,
                                  [](const Track& tr, int id) { return tr.estimate.track_id < id; });
-    if (prev != tracks_.end() && prev->estimate.track_id == object && t > prev->time) {
-      const Vec2 raw = (circle.center - prev->estimate.center) / (t - prev->time);
-      const double dt = t - prev->time;
-      const double alpha = prev->readings >= 2 ? dt / (config_.velocity_smoothing_s + dt) : 1.0;
-      track.estimate.velocity = prev->estimate.velocity + alpha * (raw - prev->estimate.velocity);
-      track.readings = prev->readings + 1;
+    const bool seen_before = prev != tracks_.end() && prev->estimate.track_id == object;
+    if (seen_before) {
+      track.estimate.velocity = prev->estimate.velocity;
+      track.fits = prev->fits;
+      track.fit_center = prev->fit_center;
+      track.fit_time = prev->fit_time;
+    }
+    if (circle.fitted) {
+      if (track.fits > 0 && t > track.fit_time) {
+        const double dt = t - track.fit_time;
+        const Vec2 raw = (circle.center - track.fit_center) / dt;
+        const double alpha = track.fits >= 2 ? dt / (config_.velocity_smoothing_s + dt) : 1.0;
+        track.estimate.velocity += alpha * (raw - track.estimate.velocity);
+      }
+      ++track.fits;
+      track.fit_center = circle.center;
+      track.fit_time = t;
     }
     next.push_back(track);
   }
@@ -108,7 +122,12 @@ void Perception::update_from_rays(double t, const Vec3& position, std::span<cons
 
 void Perception::update_from_truth(double t, std::vector<ObstacleEstimate> estimates) {
   tracks_.clear();
-  for (auto& e : estimates) tracks_.push_back(Track{e, t, 2});
+  for (auto& e : estimates) {
+    Track track;
+    track.estimate = e;
+    track.time = t;
+    tracks_.push_back(track);
+  }
   std::sort(tracks_.begin(), tracks_.end(),
             [](const Track& a, const Track& b) { return a.estimate.track_id < b.estimate.track_id; });
 }

@@ -203,6 +203,10 @@ RayHit CollisionWorld::cast_ray(const Vec3& from, const Vec3& to, std::span<cons
     if (entry > best_fraction) break;
     const btCollisionObject* obj = w.obstacle_objects[static_cast<std::size_t>(index)].get();
     btCollisionWorld::ClosestRayResultCallback cb(a, b);
+    // Only outward faces count, so a ray starting inside an obstacle sees
+    // nothing, as with the exact convex shapes. Otherwise it hits the far
+    // wall from within and the circle fit of those hits is garbage.
+    cb.m_flags |= btTriangleRaycastCallback::kF_FilterBackfaces;
     btCollisionWorld::rayTestSingle(from_tr, to_tr, const_cast<btCollisionObject*>(obj), obj->getCollisionShape(),
                                     obj->getWorldTransform(), cb);
     if (cb.hasHit() && cb.m_closestHitFraction < best_fraction) {

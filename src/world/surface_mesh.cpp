@@ -41,8 +41,9 @@ void add_sphere(btTriangleMesh& m, double r, int n) {
     for (int seg = 0; seg < n; ++seg) {
       const btVector3 a = vertex(ring, seg), b = vertex(ring, seg + 1), c = vertex(ring + 1, seg + 1),
                       d = vertex(ring + 1, seg);
-      if (ring > 0) m.addTriangle(a, b, c);
-      if (ring + 1 < rings) m.addTriangle(a, c, d);
+      // Wound outward: rings run from the north pole down, so (a, c, b) is counter-clockwise seen from outside.
+      if (ring > 0) m.addTriangle(a, c, b);
+      if (ring + 1 < rings) m.addTriangle(a, d, c);
     }
 }
 
@@ -51,7 +52,8 @@ void add_box(btTriangleMesh& m, const Vec3& h) {
   auto corner = [&](int i) {
     return btVector3(i & 1 ? h.x() : -h.x(), i & 2 ? h.y() : -h.y(), i & 4 ? h.z() : -h.z());
   };
-  const int faces[6][4] = {{0, 1, 3, 2}, {4, 6, 7, 5}, {0, 4, 5, 1}, {2, 3, 7, 6}, {0, 2, 6, 4}, {1, 5, 7, 3}};
+  // Corners listed counter-clockwise seen from outside, so every normal points outward.
+  const int faces[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
   for (const auto& f : faces) {
     m.addTriangle(corner(f[0]), corner(f[1]), corner(f[2]));
     m.addTriangle(corner(f[0]), corner(f[2]), corner(f[3]));

@@ -11,7 +11,7 @@ struct ObstacleEstimate {
   int track_id = -1;               ///< stable per physical object while it is seen (perfect association)
   Vec2 center = Vec2::Zero();      ///< m, estimated horizontal centre of the cross-section
   double radius = 0.0;             ///< m, estimated cross-section radius
-  Vec2 velocity = Vec2::Zero();    ///< m/s, estimated horizontal velocity (0 until two readings)
+  Vec2 velocity = Vec2::Zero();    ///< m/s, estimated horizontal velocity (0 until two fitted readings)
   double distance = 0.0;           ///< m, horizontal distance UAV -> estimated centre (US)
   double bearing = 0.0;            ///< rad, bearing of the centre from the UAV, CCW from +x (chi)
   int hits = 0;                    ///< rays that hit it in the reading (0 for the oracle)

@@ -17,6 +17,7 @@ namespace starling {
 struct CircleEstimate {
   Vec2 center = Vec2::Zero();
   double radius = 0.0;
+  bool fitted = false;  ///< from the circle fit, not the angular-extent fallback
 };
 CircleEstimate estimate_circle(std::span<const Vec2> points, const Vec2& viewpoint, double ray_spacing);
 
@@ -38,7 +39,9 @@ class Perception {
   struct Track {
     ObstacleEstimate estimate;
     double time = 0.0;  ///< of the reading the estimate came from
-    int readings = 1;
+    int fits = 0;       ///< readings whose centre came from the circle fit
+    Vec2 fit_center = Vec2::Zero();  ///< centre of the latest fitted reading
+    double fit_time = 0.0;           ///< and its time
   };
   SensorConfig config_;
   std::vector<Track> tracks_;  // sorted by track id

@@ -158,6 +158,32 @@ TEST(Perception, VelocityIsEstimatedFromSuccessiveReadings) {
   EXPECT_NEAR(est[0].velocity.y(), 5.0, 0.2);
 }
 
+TEST(Perception, AStaticObstacleComingIntoViewDoesNotAppearToMove) {
+  // The UAV closes on a static cylinder from beyond range: the first readings
+  // have one or two hits (angular-extent centres, metres off), later ones are
+  // fitted. Differencing across the two kinds once gave 85 m/s here.
+  SensorConfig cfg;
+  RangeSensor sensor(cfg);
+  Perception p(cfg);
+  CollisionWorld world({cylinder(0, 0, 10)}, 1, 0.5, 0.0);
+  std::vector<int> scratch;
+  std::vector<RayReading> rays;
+  std::vector<ObstacleEstimate> est;
+  int fitted_readings = 0;
+  for (int k = 0; k < 60; ++k) {
+    const double t = 0.025 * k;
+    const std::vector<Vec3> uav{Vec3(-25.5 + 8.0 * t, 3.0 + 6.0 * t, 20)};
+    world.sync(t, uav);
+    sensor.scan(world, uav[0], 0.6, scratch, rays);
+    p.update_from_rays(t, uav[0], rays);
+    p.estimates_at(t, uav[0], est);
+    if (est.empty()) continue;
+    fitted_readings += est[0].hits >= 3;
+    EXPECT_LT(est[0].velocity.norm(), 0.5) << "t = " << t << ", hits " << est[0].hits;
+  }
+  EXPECT_GT(fitted_readings, 10);
+}
+
 }  // namespace
 }  // namespace starling
 

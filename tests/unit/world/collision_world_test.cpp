@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <tuple>
+
 namespace starling {
 namespace {
 
@@ -80,6 +83,75 @@ TEST(CollisionWorld, SpheresAndBoxes) {
   ASSERT_TRUE(hit.hit);
   EXPECT_EQ(hit.obstacle, 1);
   EXPECT_NEAR(hit.distance, 8.0, 1e-3);
+}
+
+struct ShapeCase {
+  ObstacleSpec obstacle;
+  double half_extent;  ///< centre-to-surface distance along each axis
+};
+
+ShapeCase cylinder_case() { return {cylinder_at(0, 0, 4), 4.0}; }
+ShapeCase sphere_case() {
+  ObstacleSpec s;
+  s.shape = ShapeType::sphere;
+  s.center = {0, 0, 0};
+  s.radius = 4;
+  return {s, 4.0};
+}
+ShapeCase box_case() {
+  ObstacleSpec b;
+  b.shape = ShapeType::box;
+  b.center = {0, 0, 0};
+  b.size = {8, 8, 8};
+  return {b, 4.0};
+}
+
+// Both ray targets (tessellated surface and exact convex shape) and all three shapes.
+class RayTargetShapes : public ::testing::TestWithParam<std::tuple<double, int>> {
+ protected:
+  ShapeCase shape() const {
+    switch (std::get<1>(GetParam())) {
+      case 0: return cylinder_case();
+      case 1: return sphere_case();
+      default: return box_case();
+    }
+  }
+  double tolerance() const { return std::get<0>(GetParam()); }
+};
+
+INSTANTIATE_TEST_SUITE_P(MeshAndExact, RayTargetShapes,
+                         ::testing::Combine(::testing::Values(kDefaultRayMeshTolerance, 0.0), ::testing::Values(0, 1, 2)));
+
+TEST_P(RayTargetShapes, RaysFromOutsideHitTheNearSurfaceFromEverySide) {
+  const ShapeCase c = shape();
+  CollisionWorld world({c.obstacle}, 0, 0.5, 0.0, tolerance());
+  world.sync(0.0, {});
+  const Vec3 centre = c.obstacle.center;
+  // Horizontal sides for every shape; vertical ones where the shape is closed nearby.
+  std::vector<Vec3> sides{Vec3::UnitX(), -Vec3::UnitX(), Vec3::UnitY(), -Vec3::UnitY()};
+  if (c.obstacle.shape != ShapeType::cylinder) {
+    sides.push_back(Vec3::UnitZ());
+    sides.push_back(-Vec3::UnitZ());
+  }
+  for (const Vec3& side : sides) {
+    const RayHit hit = world.cast_ray(centre + 10.0 * side, centre, std::vector<int>{0});
+    ASSERT_TRUE(hit.hit) << "from side " << side.transpose();
+    EXPECT_NEAR(hit.distance, 10.0 - c.half_extent, 1e-3) << "from side " << side.transpose();
+  }
+}
+
+TEST_P(RayTargetShapes, RaysFromInsideSeeNothing) {
+  // A sensor inside a solid gets no return; in particular the far wall seen
+  // from within must not pass for an obstacle surface.
+  const ShapeCase c = shape();
+  CollisionWorld world({c.obstacle}, 0, 0.5, 0.0, tolerance());
+  world.sync(0.0, {});
+  const Vec3 inside = c.obstacle.center + Vec3(1.0, 0.5, 0.0);
+  for (int k = 0; k < 16; ++k) {
+    const double a = 2 * kPi * k / 16;
+    const Vec3 dir(std::cos(a), std::sin(a), 0.0);
+    EXPECT_FALSE(world.cast_ray(inside, inside + 15.0 * dir, std::vector<int>{0}).hit) << "ray " << k;
+  }
 }
 
 }  // namespace
