@@ -132,8 +132,7 @@ def main():
     with concurrent.futures.ThreadPoolExecutor(max_workers=args.jobs) as pool:
         for scenario in scenarios:
             for label, controller, sets in configs:
-                # The sensitivity variants run with the oracle only (ray casting dominates the cost).
-                for sensor in sensors if (label, controller, sets) in CONFIGS else ["oracle"]:
+                for sensor in sensors:
                     for seed in args.seeds:
                         key = (scenario, label, sensor, seed)
                         jobs[key] = pool.submit(run_one, binary, scenario, controller, sets, sensor, seed, out_dir)
@@ -174,9 +173,9 @@ def main():
         if not args.no_variants:
             rows = []
             for label, _, _ in VARIANTS:
-                for sensor in ["oracle"]:
+                for sensor in sensors:
                     rows.append((label, sensor, [results[(scenario, label, sensor, s)] for s in args.seeds]))
-            doc += ["Sensitivity variants of the calibrated preset (not presets; oracle sensor only):", "",
+            doc += ["Sensitivity variants of the calibrated preset (not presets):", "",
                     table(rows), ""]
         if sensors != SENSORS:
             continue
