@@ -1,0 +1,99 @@
+// Sensing-based avoidance against perfect perception (spec §4b, Tests): the
+// collision-prediction decision made from ray-cast estimates equals the one
+// made from the oracle's, over a sweep of positions and headings around
+// cylinders of several radii. Disagreements are allowed only in far readings
+// (few hits), and only close to the cone boundary.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <iostream>
+
+#include "starling/control/evasion_pattern.hpp"
+#include "starling/sensing/oracle_sensor.hpp"
+#include "starling/sensing/perception.hpp"
+#include "starling/sensing/range_sensor.hpp"
+
+namespace starling {
+namespace {
+
+struct Agreement {
+  int cases = 0;
+  int disagreements = 0;
+  double worst_boundary_distance = 0.0;  ///< rad, largest |delta - half-angle| (oracle's) of a disagreement
+};
+
+Agreement sweep(double radius, double surface_lo, double surface_hi) {
+  ObstacleSpec o;
+  o.shape = ShapeType::cylinder;
+  o.radius = radius;
+  o.z_min = -50;
+  o.z_max = 400;
+  o.center = {0, 0, 175};
+  const std::vector<ObstacleSpec> obstacles{o};
+  SensorConfig cfg;  // the paper fan: 36 x 5 over +-30 deg, 15 m
+  CollisionWorld world(obstacles, 1, 0.5, 0.0);
+  RangeSensor sensor(cfg);
+  PredictionSettings settings;  // calibrated: G2, relative velocity, escape
+  settings.sensor_range = cfg.range;
+  std::vector<int> scratch;
+  std::vector<RayReading> rays;
+  std::vector<ObstacleEstimate> seen, truth;
+  Agreement a;
+  const int bearings = 12, headings = 36, distances = 10;
+  for (int b = 0; b < bearings; ++b)
+    for (int k = 0; k < distances; ++k) {
+      const double bearing = 2 * kPi * (b + 0.37) / bearings;
+      const double surface = surface_lo + (surface_hi - surface_lo) * (k + 0.5) / distances;
+      const Vec3 p((radius + surface) * std::cos(bearing), (radius + surface) * std::sin(bearing), 20.0);
+      world.sync(0.0, std::vector<Vec3>{p});
+      for (int h = 0; h < headings; ++h) {
+        const double psi = 2 * kPi * (h + 0.5) / headings;
+        Perception perception(cfg);
+        sensor.scan(world, p, psi, scratch, rays);
+        perception.update_from_rays(0.0, p, rays);
+        perception.estimates_at(0.0, p, seen);
+        oracle_estimates(obstacles, 0.0, p, cfg.range, truth);
+        EXPECT_EQ(truth.size(), 1u);
+        if (truth.empty()) continue;
+        const Vec2 v = 8.0 * Vec2(std::cos(psi), std::sin(psi));
+        const ConeTest want = test_collision_cone(settings, horizontal(p), v, truth[0]);
+        const bool got = !seen.empty() && test_collision_cone(settings, horizontal(p), v, seen[0]).predicted;
+        ++a.cases;
+        if (got != want.predicted) {
+          ++a.disagreements;
+          a.worst_boundary_distance = std::max(a.worst_boundary_distance, std::fabs(std::fabs(want.delta) - want.half_angle));
+        }
+      }
+    }
+  return a;
+}
+
+TEST(PredictionAgreement, RaycastDecidesAsTheOracleWithinTenMetres) {
+  for (double radius : {4.0, 10.0, 25.0}) {
+    const Agreement a = sweep(radius, 0.5, 10.0);
+    const double rate = static_cast<double>(a.disagreements) / a.cases;
+    std::cout << "radius " << radius << " m, surface 0.5-10 m: " << a.disagreements << " of " << a.cases
+              << " decisions differ (" << 100 * rate << " %), worst " << a.worst_boundary_distance
+              << " rad from the cone boundary\n";
+    // Measured at 94c13a0: no disagreement for any radius.
+    EXPECT_LT(rate, 0.005) << "radius " << radius;
+    EXPECT_LT(a.worst_boundary_distance, 0.05) << "radius " << radius;
+  }
+}
+
+TEST(PredictionAgreement, FarReadingsDisagreeOnlyNearTheBoundary) {
+  for (double radius : {4.0, 10.0, 25.0}) {
+    const Agreement a = sweep(radius, 10.0, 14.5);
+    const double rate = static_cast<double>(a.disagreements) / a.cases;
+    std::cout << "radius " << radius << " m, surface 10-14.5 m: " << a.disagreements << " of " << a.cases
+              << " decisions differ (" << 100 * rate << " %), worst " << a.worst_boundary_distance
+              << " rad from the cone boundary\n";
+    // Measured at 94c13a0 (finer sweep): 0.15-0.45 % of decisions, at most 0.25 rad from the boundary.
+    EXPECT_LT(rate, 0.02) << "radius " << radius;
+    EXPECT_LT(a.worst_boundary_distance, 0.35) << "radius " << radius;
+  }
+}
+
+}  // namespace
+}  // namespace starling
