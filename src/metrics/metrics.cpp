@@ -38,16 +38,32 @@ Metrics compute_metrics(const MetricsInput& in, std::vector<double>& per_obstacl
   const double inf = std::numeric_limits<double>::infinity();
   per_obstacle_clearance.assign(in.obstacles.size(), inf);
   m.min_obstacle_clearance = inf;
-  std::vector<Vec3> centers(in.obstacles.size());
-  for (std::size_t k = 0; k < in.obstacles.size(); ++k) centers[k] = in.obstacles[k].center_at(in.t);
+  // Exact minima without evaluating every (UAV, obstacle) distance: outside
+  // an obstacle's bounding box, the distance to the box is a lower bound of
+  // the signed distance, so a pair whose bound cannot lower the obstacle's
+  // minimum, the global minimum or this UAV's virtual-zone test is skipped.
+  const std::size_t m_count = in.obstacles.size();
+  std::vector<Vec3> centers(m_count), half(m_count);
+  for (std::size_t k = 0; k < m_count; ++k) {
+    centers[k] = in.obstacles[k].center_at(in.t);
+    half[k] = in.obstacles[k].half_extents();
+  }
   for (std::size_t i = 0; i < n; ++i) {
+    const Vec3& p = in.uavs[i].position;
     double nearest = inf;
-    for (std::size_t k = 0; k < in.obstacles.size(); ++k) {
-      const double d = in.obstacles[k].signed_distance_from(in.uavs[i].position, centers[k]);
+    for (std::size_t k = 0; k < m_count; ++k) {
+      const double box2 = ((p - centers[k]).cwiseAbs() - half[k]).cwiseMax(0.0).squaredNorm();
+      if (box2 > 0.0) {
+        double needed = std::max(per_obstacle_clearance[k], m.min_obstacle_clearance);
+        if (nearest >= in.virtual_zone_clearance) needed = std::max(needed, in.virtual_zone_clearance);
+        // Skip when the box distance exceeds `needed` (with slack for rounding): it cannot matter.
+        if (needed <= 0.0 || box2 > needed * needed * (1.0 + 1e-9)) continue;
+      }
+      const double d = in.obstacles[k].signed_distance_from(p, centers[k]);
       per_obstacle_clearance[k] = std::min(per_obstacle_clearance[k], d);
       nearest = std::min(nearest, d);
+      m.min_obstacle_clearance = std::min(m.min_obstacle_clearance, d);
     }
-    m.min_obstacle_clearance = std::min(m.min_obstacle_clearance, nearest);
     if (nearest < in.virtual_zone_clearance) ++m.virtual_zone_uavs;
   }
   if (in.contacts) {

@@ -12,44 +12,59 @@ std::uint64_t NeighbourGrid::pack(std::int64_t x, std::int64_t y, std::int64_t z
   return (c(x) << 42) | (c(y) << 21) | c(z);
 }
 
-std::uint64_t NeighbourGrid::key_of(const Vec3& p) const {
-  return pack(static_cast<std::int64_t>(std::floor(p.x() / cell_)), static_cast<std::int64_t>(std::floor(p.y() / cell_)),
-              static_cast<std::int64_t>(std::floor(p.z() / cell_)));
-}
+namespace {
+std::int64_t cell_index(double v, double cell) { return static_cast<std::int64_t>(std::floor(v / cell)); }
+}  // namespace
 
 void NeighbourGrid::build(std::span<const Vec3> points) {
   points_ = points;
   entries_.resize(points.size());
-  for (std::size_t i = 0; i < points.size(); ++i) entries_[i] = {key_of(points[i]), static_cast<int>(i)};
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const Vec3& p = points[i];
+    entries_[i] = {pack(cell_index(p.x(), cell_), cell_index(p.y(), cell_), cell_index(p.z(), cell_)), static_cast<int>(i)};
+  }
   std::sort(entries_.begin(), entries_.end(),
             [](const Entry& a, const Entry& b) { return a.key != b.key ? a.key < b.key : a.id < b.id; });
-}
-
-std::pair<std::size_t, std::size_t> NeighbourGrid::cell_range(std::uint64_t key) const {
-  auto lo = std::lower_bound(entries_.begin(), entries_.end(), key, [](const Entry& e, std::uint64_t k) { return e.key < k; });
-  auto hi = lo;
-  while (hi != entries_.end() && hi->key == key) ++hi;
-  return {static_cast<std::size_t>(lo - entries_.begin()), static_cast<std::size_t>(hi - entries_.begin())};
+  sorted_.resize(entries_.size());
+  cell_keys_.clear();
+  cell_start_.clear();
+  for (std::size_t e = 0; e < entries_.size(); ++e) {
+    sorted_[e] = points[static_cast<std::size_t>(entries_[e].id)];
+    if (e == 0 || entries_[e].key != entries_[e - 1].key) {
+      cell_keys_.push_back(entries_[e].key);
+      cell_start_.push_back(static_cast<std::uint32_t>(e));
+    }
+  }
+  cell_start_.push_back(static_cast<std::uint32_t>(entries_.size()));
 }
 
 void NeighbourGrid::query(int i, double radius, std::vector<int>& out) const {
   out.clear();
   const Vec3& p = points_[static_cast<std::size_t>(i)];
-  const std::int64_t cx = static_cast<std::int64_t>(std::floor(p.x() / cell_));
-  const std::int64_t cy = static_cast<std::int64_t>(std::floor(p.y() / cell_));
-  const std::int64_t cz = static_cast<std::int64_t>(std::floor(p.z() / cell_));
+  const std::int64_t cx = cell_index(p.x(), cell_), cy = cell_index(p.y(), cell_), cz = cell_index(p.z(), cell_);
   const double r2 = radius * radius;
-  for (std::int64_t dx = -1; dx <= 1; ++dx)
-    for (std::int64_t dy = -1; dy <= 1; ++dy)
-      for (std::int64_t dz = -1; dz <= 1; ++dz) {
-        auto [lo, hi] = cell_range(pack(cx + dx, cy + dy, cz + dz));
-        for (std::size_t e = lo; e < hi; ++e) {
-          const int j = entries_[e].id;
-          if (j != i && (points_[static_cast<std::size_t>(j)] - p).squaredNorm() <= r2) out.push_back(j);
-        }
+  // Per-axis distance from p to the slab of cell index c + d (0 for d = 0).
+  auto gap = [&](double v, std::int64_t c, std::int64_t d) {
+    if (d < 0) return v - static_cast<double>(c) * cell_;
+    if (d > 0) return static_cast<double>(c + 1) * cell_ - v;
+    return 0.0;
+  };
+  for (std::int64_t dx = -1; dx <= 1; ++dx) {
+    const double gx = gap(p.x(), cx, dx);
+    for (std::int64_t dy = -1; dy <= 1; ++dy) {
+      const double gy = gap(p.y(), cy, dy);
+      if (gx * gx + gy * gy > r2) continue;  // the whole column is out of reach
+      // The column's three cells (z = cz - 1 .. cz + 1) have consecutive keys: one search.
+      const std::uint64_t lo_key = pack(cx + dx, cy + dy, cz - 1), hi_key = pack(cx + dx, cy + dy, cz + 1);
+      auto c = std::lower_bound(cell_keys_.begin(), cell_keys_.end(), lo_key);
+      for (; c != cell_keys_.end() && *c <= hi_key; ++c) {
+        const auto k = static_cast<std::size_t>(c - cell_keys_.begin());
+        for (std::uint32_t e = cell_start_[k]; e < cell_start_[k + 1]; ++e)
+          if ((sorted_[e] - p).squaredNorm() <= r2 && entries_[e].id != i) out.push_back(entries_[e].id);
       }
+    }
+  }
   std::sort(out.begin(), out.end());
 }
-
 
 }  // namespace starling

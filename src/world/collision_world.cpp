@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cassert>
+#include <cmath>
 #include <cstdint>
 
 #include "world/surface_mesh.hpp"
@@ -172,6 +173,13 @@ void CollisionWorld::obstacles_near(const Vec3& p, double radius, std::vector<in
   const btDbvtVolume query = btDbvtVolume::FromMM(to_bt(p - r), to_bt(p + r));
   impl_->obstacle_tree.collideTV(impl_->obstacle_tree.m_root, query, collect);
   std::sort(out.begin(), out.end());  // canonical order, independent of the tree's layout
+}
+
+HorizontalBound CollisionWorld::horizontal_bound(int k) const {
+  const auto i = static_cast<std::size_t>(k);
+  const ObstacleSpec& o = impl_->specs[i];
+  const double r = o.shape == ShapeType::box ? std::hypot(0.5 * o.size.x(), 0.5 * o.size.y()) : o.radius;
+  return {horizontal(impl_->centers[i]), r};
 }
 
 RayHit CollisionWorld::cast_ray(const Vec3& from, const Vec3& to, std::span<const int> candidates) const {

@@ -23,8 +23,10 @@ class RangeSensor {
   int ray_count() const { return static_cast<int>(directions_.size()); }
 
   /// Casts the fan from `position` at heading `psi`. Rays are tested only
-  /// against obstacles the broadphase finds within range; with none nearby no
-  /// ray is cast at all. `out` gets one entry per ray, in fan order.
+  /// against obstacles the broadphase finds within range, and only rays whose
+  /// azimuth falls in some candidate's horizontal bounding circle are cast;
+  /// with no obstacle nearby no ray is cast at all. `out` gets one entry per
+  /// ray, in fan order.
   /// `candidates` is caller-owned scratch. Thread-safe.
   void scan(const CollisionWorld& world, const Vec3& position, double psi, std::vector<int>& candidates,
             std::vector<RayReading>& out) const;
@@ -32,6 +34,7 @@ class RangeSensor {
  private:
   struct Direction {
     double azimuth, elevation;
+    double cos_az, sin_az, cos_el, sin_el;  // computed once: a scan only rotates by psi
   };
   SensorConfig config_;
   std::vector<Direction> directions_;

@@ -26,13 +26,14 @@ class NeighbourGrid {
     std::uint64_t key;
     int id;
   };
-  std::uint64_t key_of(const Vec3& p) const;
   static std::uint64_t pack(std::int64_t x, std::int64_t y, std::int64_t z);
-  std::pair<std::size_t, std::size_t> cell_range(std::uint64_t key) const;
 
   double cell_;
   std::span<const Vec3> points_;
-  std::vector<Entry> entries_;  // sorted by (key, id)
+  std::vector<Entry> entries_;     // sorted by (key, id)
+  std::vector<Vec3> sorted_;       // points in entry order: the query's scans are contiguous
+  std::vector<std::uint64_t> cell_keys_;   // distinct keys, ascending
+  std::vector<std::uint32_t> cell_start_;  // entries of cell_keys_[c]: [cell_start_[c], cell_start_[c + 1])
 };
 
 }  // namespace starling

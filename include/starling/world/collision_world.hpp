@@ -36,6 +36,11 @@ struct ContactReport {
 /// m, default chord error of the ray-target tessellation.
 inline constexpr double kDefaultRayMeshTolerance = 2e-4;
 
+struct HorizontalBound {
+  Vec2 center = Vec2::Zero();  ///< m
+  double radius = 0.0;         ///< m
+};
+
 class CollisionWorld {
  public:
   CollisionWorld(const std::vector<ObstacleSpec>& obstacles, int uav_count, double body_radius,
@@ -51,6 +56,11 @@ class CollisionWorld {
   /// Obstacles whose bounding box intersects the cube of half-size `radius`
   /// around p (broadphase query), sorted by index. Thread-safe (read-only).
   void obstacles_near(const Vec3& p, double radius, std::vector<int>& out) const;
+
+  /// A circle in the horizontal plane that contains obstacle k's footprint at
+  /// the synced time (cylinder and sphere: their radius; box: the
+  /// half-diagonal). For culling rays by azimuth.
+  HorizontalBound horizontal_bound(int k) const;
 
   /// Nearest hit of the segment from -> to against the given obstacles only
   /// (Bullet's rayTestSingle per candidate). Thread-safe (read-only).
