@@ -23,7 +23,7 @@ namespace {
 struct Scratch {
   std::vector<int> candidates;
   std::vector<RayReading> rays;
-  std::vector<int> neighbour_ids;
+  std::vector<NeighbourBroadcast> inbox;  ///< the deciding UAV's received broadcasts
 };
 
 std::string describe_fault(int uav, double t, const std::string& quantity) {
@@ -70,7 +70,8 @@ Simulation::Simulation(const Scenario& scenario, int threads)
   const std::size_t n = uavs_.size();
   positions_.resize(n);
   estimates_.resize(n);
-  inbox_.resize(n);
+  broadcasts_.resize(n);
+  heard_.resize(n);
   next_.resize(n);
   next_modes_.resize(n);
   hits_.resize(n);
@@ -120,16 +121,13 @@ void Simulation::communicate() {
   // from at the next step. The same neighbour query gives the metrics'
   // nearest-neighbour distances, so the grid is searched once per step.
   grid_.build(positions_);
-  parallel_->for_each(uavs_.size(), [&](std::size_t i, Scratch& s) {
-    grid_.query(static_cast<int>(i), scenario_.swarm.comm_range, s.neighbour_ids);
-    auto& inbox = inbox_[i];
-    inbox.clear();
+  parallel_->for_each(uavs_.size(), [&](std::size_t i, Scratch&) {
+    const UavState& u = uavs_[i];
+    broadcasts_[i] = {static_cast<int>(i), u.position, velocity_vector(u), modes_[i]};
+    std::vector<int>& heard = heard_[i];
+    grid_.query(static_cast<int>(i), scenario_.swarm.comm_range, heard);
     double nearest2 = std::numeric_limits<double>::infinity();
-    for (int j : s.neighbour_ids) {
-      const UavState& o = uavs_[static_cast<std::size_t>(j)];
-      inbox.push_back({j, o.position, velocity_vector(o), modes_[static_cast<std::size_t>(j)]});
-      nearest2 = std::min(nearest2, (o.position - positions_[i]).squaredNorm());
-    }
+    for (int j : heard) nearest2 = std::min(nearest2, (positions_[static_cast<std::size_t>(j)] - positions_[i]).squaredNorm());
     nearest_[i] = std::sqrt(nearest2);
   });
 }
@@ -138,12 +136,14 @@ void Simulation::decide_and_integrate() {
   const double t = time();
   const LeaderReference leader = leader_.reference();
   std::vector<std::uint8_t> bad_command(uavs_.size(), 0);
-  parallel_->for_each(uavs_.size(), [&](std::size_t i, Scratch&) {
+  parallel_->for_each(uavs_.size(), [&](std::size_t i, Scratch& s) {
     const UavState& u = uavs_[i];
+    s.inbox.clear();
+    for (int j : heard_[i]) s.inbox.push_back(broadcasts_[static_cast<std::size_t>(j)]);
     DecisionInput in;
     in.t = t;
     in.self = {static_cast<int>(i), u.position, velocity_vector(u), u.V, u.psi, u.hdot};
-    in.neighbours = inbox_[i];
+    in.neighbours = s.inbox;
     in.obstacles = estimates_[i];
     in.leader = leader;
     const Decision d = controller_->decide(in);

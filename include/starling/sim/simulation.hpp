@@ -84,7 +84,11 @@ class Simulation {
   // Per-UAV buffers of the current step (each written only by its UAV's task).
   std::vector<Vec3> positions_;
   std::vector<std::vector<ObstacleEstimate>> estimates_;
-  std::vector<std::vector<NeighbourBroadcast>> inbox_;
+  // The radio: one broadcast per UAV, and per receiver the ids it heard
+  // (ascending). Receivers index the shared table instead of holding copies:
+  // in a dense 10,000-UAV flock the copies took ~800 MB.
+  std::vector<NeighbourBroadcast> broadcasts_;
+  std::vector<std::vector<int>> heard_;
   std::vector<UavState> next_;
   std::vector<Mode> next_modes_;
   std::vector<LimitHits> hits_;
