@@ -14,11 +14,14 @@ namespace starling {
 
 class NeighbourGrid {
  public:
-  explicit NeighbourGrid(double cell_size) : cell_(cell_size) {}
+  /// Queries may use any radius up to `max_radius` (m). Cells are half of it:
+  /// a query scans 5 x 5 columns of 5 cells and skips those out of reach, about
+  /// 2.5x the sphere's volume instead of 6.4x with cells of the full radius.
+  explicit NeighbourGrid(double max_radius) : cell_(0.5 * max_radius) {}
 
   /// Rebuilds the grid over these points (index = id).
   void build(std::span<const Vec3> points);
-  /// Ids j != i with |p_j - p_i| <= radius (radius <= cell size), ascending.
+  /// Ids j != i with |p_j - p_i| <= radius (radius <= max_radius), ascending.
   void query(int i, double radius, std::vector<int>& out) const;
 
  private:
