@@ -33,8 +33,9 @@ class Progress {
     shown_ = true;
     const double rtf = elapsed > 0 ? t / elapsed : 0.0;
     const double eta = rtf > 0 ? (scenario_.duration - t) / rtf : 0.0;
-    std::fprintf(stderr, "%s%s: t = %.1f / %.1f s (%3.0f%%), %.0fx real time, %.0f s left%s", tty_ ? "\r" : "",
-                 scenario_.name.c_str(), t, scenario_.duration, 100.0 * t / scenario_.duration, rtf, eta,
+    // Two significant digits for slow runs (0.21x), whole numbers for fast ones (87x).
+    std::fprintf(stderr, "%s%s: t = %.1f / %.1f s (%3.0f%%), %.*fx real time, %.0f s left%s", tty_ ? "\r" : "",
+                 scenario_.name.c_str(), t, scenario_.duration, 100.0 * t / scenario_.duration, rtf < 10.0 ? 2 : 0, rtf, eta,
                  tty_ && !final ? "   " : "\n");
     std::fflush(stderr);
   }

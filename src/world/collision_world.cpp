@@ -1,6 +1,7 @@
 #include "starling/world/collision_world.hpp"
 
 #include <btBulletCollisionCommon.h>
+#include <BulletCollision/CollisionShapes/btScaledBvhTriangleMeshShape.h>
 #include <BulletCollision/NarrowPhaseCollision/btRaycastCallback.h>
 
 #include <algorithm>
@@ -51,7 +52,9 @@ struct CollisionWorld::Impl {
 
   std::vector<ObstacleSpec> specs;
   std::vector<std::unique_ptr<btCollisionShape>> shapes;
-  std::vector<SurfaceMesh> meshes;  // ray targets when tessellated
+  // Ray targets when tessellated: one unit mesh per shape type, scaled per obstacle.
+  std::vector<SurfaceMesh> unit_meshes;  // index = ShapeType
+  std::vector<std::unique_ptr<btScaledBvhTriangleMeshShape>> scaled_meshes;
   std::vector<std::unique_ptr<btCollisionObject>> obstacle_objects;  // physical, index = obstacle
   std::vector<std::unique_ptr<btCollisionObject>> zone_objects;      // inflated, index = obstacle
   std::vector<btVector3> aabb_min, aabb_max;  // physical obstacles, refreshed by sync()
@@ -76,6 +79,11 @@ struct CollisionWorld::Impl {
     return (c - s * d).squaredNorm() <= reach * reach;
   }
   btSphereShape uav_shape{0.5};
+  struct Pending {
+    btCollisionObject* object;
+    int group, mask;
+  };
+  std::vector<Pending> pending;  // created, not yet in the world (until the first sync)
   std::vector<std::unique_ptr<btCollisionObject>> uav_objects;
 
   ~Impl() {
@@ -89,12 +97,26 @@ CollisionWorld::CollisionWorld(const std::vector<ObstacleSpec>& obstacles, int u
                                double safety_margin, double ray_mesh_tolerance)
     : impl_(std::make_unique<Impl>()) {
   Impl& w = *impl_;
-  // Objects are created at the origin and placed by the first sync(). Without
-  // deferral, DBVT would pair every new proxy with all the others piled up
-  // there: n^2 / 2 pairs (50 million for 10,000 UAVs).
+  // Objects enter the world in the first sync(), already at their places.
+  // Added at the origin, 10,000 identical boxes make a degenerate DBVT whose
+  // insertions cost O(n) each (1.3 s for murmuration), and immediate pairing
+  // would pair every proxy with all the others piled up there.
   w.broadphase.m_deferedcollide = true;
   w.specs = obstacles;
   w.uav_shape.setUnscaledRadius(body_radius);
+  if (ray_mesh_tolerance > 0.0) {
+    // The unit meshes are tessellated for the largest radius of their shape,
+    // so every scaled copy keeps its chord error within the tolerance.
+    double largest[3] = {0.0, 0.0, 0.0};
+    for (const ObstacleSpec& o : obstacles) {
+      auto& r = largest[static_cast<std::size_t>(o.shape)];
+      r = std::max(r, o.radius);
+    }
+    for (ShapeType shape : {ShapeType::cylinder, ShapeType::sphere, ShapeType::box}) {
+      const double r = largest[static_cast<std::size_t>(shape)];
+      w.unit_meshes.push_back(make_unit_surface_mesh(shape, r > 0.0 ? circle_segments(r, ray_mesh_tolerance) : 16));
+    }
+  }
   for (std::size_t i = 0; i < obstacles.size(); ++i) {
     const int tag = obstacle_tag(static_cast<int>(i));
     const bool moving = obstacles[i].motion.type != MotionType::fixed;
@@ -104,13 +126,14 @@ CollisionWorld::CollisionWorld(const std::vector<ObstacleSpec>& obstacles, int u
       obj->setUserIndex(tag);
       // Kinematic objects live in the broadphase's dynamic tree, so moving them is cheap.
       obj->setCollisionFlags(moving ? btCollisionObject::CF_KINEMATIC_OBJECT : btCollisionObject::CF_STATIC_OBJECT);
-      w.world.addCollisionObject(obj.get(), group, mask);
+      w.pending.push_back({obj.get(), group, mask});
       into.push_back(std::move(obj));
     };
     // Ray target: the tessellated surface, or the exact convex shape (tolerance 0).
     if (ray_mesh_tolerance > 0.0) {
-      w.meshes.push_back(make_surface_mesh(obstacles[i], ray_mesh_tolerance));
-      add(w.meshes.back().shape.get(), kGroupObstacle, 0, w.obstacle_objects);
+      const SurfaceMesh& unit = w.unit_meshes[static_cast<std::size_t>(obstacles[i].shape)];
+      w.scaled_meshes.push_back(std::make_unique<btScaledBvhTriangleMeshShape>(unit.shape.get(), surface_scale(obstacles[i])));
+      add(w.scaled_meshes.back().get(), kGroupObstacle, 0, w.obstacle_objects);
     } else {
       w.shapes.push_back(make_shape(obstacles[i], 0.0));
       add(w.shapes.back().get(), kGroupObstacle, 0, w.obstacle_objects);
@@ -124,7 +147,7 @@ CollisionWorld::CollisionWorld(const std::vector<ObstacleSpec>& obstacles, int u
     obj->setCollisionShape(&w.uav_shape);
     obj->setUserIndex(i);
     obj->setCollisionFlags(btCollisionObject::CF_KINEMATIC_OBJECT);
-    w.world.addCollisionObject(obj.get(), kGroupUav, kGroupUav | kGroupZone);
+    w.pending.push_back({obj.get(), kGroupUav, kGroupUav | kGroupZone});
     w.uav_objects.push_back(std::move(obj));
   }
 }
@@ -157,6 +180,8 @@ void CollisionWorld::sync(double t, std::span<const Vec3> uav_positions) {
     tr.setOrigin(to_bt(uav_positions[i]));
     w.uav_objects[i]->setWorldTransform(tr);
   }
+  for (const Impl::Pending& p : w.pending) w.world.addCollisionObject(p.object, p.group, p.mask);
+  w.pending.clear();
   w.world.updateAabbs();
 }
 

@@ -62,22 +62,34 @@ void add_box(btTriangleMesh& m, const Vec3& h) {
 
 }  // namespace
 
-SurfaceMesh make_surface_mesh(const ObstacleSpec& o, double tolerance) {
+SurfaceMesh make_unit_surface_mesh(ShapeType shape, int segments) {
   SurfaceMesh mesh;
   mesh.triangles = std::make_unique<btTriangleMesh>();
-  switch (o.shape) {
+  switch (shape) {
     case ShapeType::cylinder:
-      add_cylinder(*mesh.triangles, o.radius, 0.5 * (o.z_max - o.z_min), circle_segments(o.radius, tolerance));
+      add_cylinder(*mesh.triangles, 1.0, 1.0, segments);
       break;
     case ShapeType::sphere:
-      add_sphere(*mesh.triangles, o.radius, circle_segments(o.radius, tolerance));
+      add_sphere(*mesh.triangles, 1.0, segments);
       break;
     case ShapeType::box:
-      add_box(*mesh.triangles, 0.5 * o.size);
+      add_box(*mesh.triangles, Vec3::Ones());
       break;
   }
   mesh.shape = std::make_unique<btBvhTriangleMeshShape>(mesh.triangles.get(), true);
   return mesh;
+}
+
+btVector3 surface_scale(const ObstacleSpec& o) {
+  switch (o.shape) {
+    case ShapeType::cylinder:
+      return {o.radius, o.radius, 0.5 * (o.z_max - o.z_min)};
+    case ShapeType::sphere:
+      return {o.radius, o.radius, o.radius};
+    case ShapeType::box:
+      return {0.5 * o.size.x(), 0.5 * o.size.y(), 0.5 * o.size.z()};
+  }
+  return {1, 1, 1};
 }
 
 }  // namespace starling

@@ -16,11 +16,17 @@ namespace starling {
 /// Segments of a circle of radius r whose chords deviate from it by at most `tolerance`.
 int circle_segments(double radius, double tolerance);
 
-/// A BVH mesh of the obstacle's surface in its local frame (centred on its centre).
+/// A BVH mesh of a unit shape's surface (cylinder: radius 1, half-height 1;
+/// sphere: radius 1; box: half-extents 1), wound outward. Obstacles share it
+/// through a btScaledBvhTriangleMeshShape that scales it to their dimensions:
+/// one BVH per shape type instead of one per obstacle.
 struct SurfaceMesh {
   std::unique_ptr<btTriangleMesh> triangles;
   std::unique_ptr<btBvhTriangleMeshShape> shape;
 };
-SurfaceMesh make_surface_mesh(const ObstacleSpec& obstacle, double tolerance);
+SurfaceMesh make_unit_surface_mesh(ShapeType shape, int segments);
+
+/// The scale that maps the unit mesh of o's shape onto o.
+btVector3 surface_scale(const ObstacleSpec& o);
 
 }  // namespace starling
