@@ -2,13 +2,14 @@
 """Measures the performance targets of docs/PERFORMANCE.md with the real CLI and
 writes bench/results.json. Standard library only.
 
-  python3 scripts/bench.py [--exe build/src/cli/starling] [--repeats 5] [--murmuration-seconds 5]
+  python3 scripts/bench.py [--exe build/src/cli/starling] [--repeats 5] [--murmuration-seconds 5] [--plot PNG]
 
 Targets:
   1. scenarios/obstacle_dense.yaml, whole run with recording: wall time, median of N.
   2. scenarios/murmuration.yaml with 2 threads: real-time factor and peak memory.
   3. cost per UAV-step from 100 to 10,000 UAVs at the same density (murmuration's
-     initial density, box scaled with the cube root of the count).
+     initial density, box scaled with the cube root of the count); the curve is
+     plotted to docs/img/performance_cost_curve.png.
   4. 1 vs 2 threads on target 2: speed-up, and byte-identical outputs.
 Each run's wall time is the run's own (timing.json), so process start-up is excluded.
 """
@@ -17,7 +18,7 @@ import filecmp
 import json
 import os
 import platform
-import resource
+import shutil
 import statistics
 import subprocess
 import sys
@@ -31,16 +32,22 @@ def run(exe, scenario, out, sets=(), threads=1):
     args = [exe, "run", scenario, "--out", out, "--force", "--quiet", "--threads", str(threads)]
     for s in sets:
         args += ["--set", s]
-    before = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss
-    proc = subprocess.run(args, capture_output=True, text=True)
-    if proc.returncode != 0:
-        sys.exit(f"bench: {' '.join(args)} failed ({proc.returncode}):\n{proc.stderr}")
-    peak_kib = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss  # max over children so far
+    # wait4 gives this child's own peak RSS (getrusage(RUSAGE_CHILDREN) would
+    # give the maximum over every child so far). stderr goes to a file, so a
+    # chatty child can never block on a full pipe.
+    with tempfile.TemporaryFile(mode="w+") as err:
+        proc = subprocess.Popen(args, stdout=subprocess.DEVNULL, stderr=err, text=True)
+        _, status, usage = os.wait4(proc.pid, 0)
+        proc.returncode = os.waitstatus_to_exitcode(status)
+        if proc.returncode != 0:
+            err.seek(0)
+            sys.exit(f"bench: {' '.join(args)} failed ({proc.returncode}):\n{err.read()}")
+    peak_kib = usage.ru_maxrss
     with open(os.path.join(out, "timing.json")) as f:
         timing = json.load(f)
     with open(os.path.join(out, "summary.json")) as f:
         summary = json.load(f)
-    return timing, summary, max(before, peak_kib)
+    return timing, summary, peak_kib
 
 
 def scaled_box(count, base_count=10000, base_side=170.0):
@@ -55,6 +62,8 @@ def main():
     ap.add_argument("--repeats", type=int, default=5)
     ap.add_argument("--murmuration-seconds", type=float, default=5.0, help="simulated seconds of the 10,000-UAV runs")
     ap.add_argument("--out", default=os.path.join(ROOT, "bench/results.json"))
+    ap.add_argument("--plot", default=os.path.join(ROOT, "docs/img/performance_cost_curve.png"),
+                    help="PNG of the cost curve (gnuplot); empty to skip")
     args = ap.parse_args()
     work = tempfile.mkdtemp(prefix="starling-bench-")
     scen = lambda name: os.path.join(ROOT, "scenarios", name + ".yaml")
@@ -100,14 +109,15 @@ def main():
 
     # 3. Cost per UAV-step over n at murmuration's density.
     curve = []
-    for n in (100, 1000, 10000):
+    for n in (100, 300, 1000, 3000, 10000):
         out = os.path.join(work, f"scale_{n}")
         timing, summary, _ = run(args.exe, scen("murmuration"), out, scaled_box(n) + ["duration=2"], threads=1)
         cost = timing["wall_seconds"] / (summary["steps"] * n)
         curve.append({"uavs": n, "wall_seconds": timing["wall_seconds"], "seconds_per_uav_step": cost})
         print(f"n = {n}: {cost * 1e6:.2f} us per UAV-step", file=sys.stderr)
+    by_n = {c["uavs"]: c for c in curve}
     results["target3_scaling"] = {"curve": curve,
-                                  "ratio_time_10000_over_1000": curve[2]["wall_seconds"] / curve[1]["wall_seconds"],
+                                  "ratio_time_10000_over_1000": by_n[10000]["wall_seconds"] / by_n[1000]["wall_seconds"],
                                   "target_ratio": 12}
     os.makedirs(os.path.dirname(args.out), exist_ok=True)
     tmp = args.out + ".partial"
@@ -116,6 +126,30 @@ def main():
         f.write("\n")
     os.replace(tmp, args.out)
     print(f"bench: wrote {args.out}", file=sys.stderr)
+    if args.plot:
+        plot_cost_curve(curve, args.plot, results["commit"])
+
+
+def plot_cost_curve(curve, path, commit):
+    """The cost per UAV-step over n (log-log), with gnuplot; skipped if it is missing."""
+    if shutil.which("gnuplot") is None:
+        print("bench: gnuplot not found, cost curve not plotted", file=sys.stderr)
+        return
+    data = "".join(f"{c['uavs']} {c['seconds_per_uav_step'] * 1e6}\n" for c in curve)
+    script = f"""set terminal pngcairo size 720,420 font ",10"
+set output "{path}.partial"
+set logscale xy
+set grid
+set xlabel "UAVs (murmuration density, 2 s simulated, 1 thread)"
+set ylabel "wall time per UAV-step (us)"
+set title "Cost per UAV-step over swarm size (commit {commit})"
+set key off
+plot "-" using 1:2 with linespoints lw 2 pt 7
+{data}e
+"""
+    subprocess.run(["gnuplot"], input=script, text=True, check=True)
+    os.replace(path + ".partial", path)
+    print(f"bench: wrote {path}", file=sys.stderr)
 
 
 if __name__ == "__main__":
