@@ -2,6 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
+
+#include "starling/common/rng.hpp"
+
 namespace starling {
 namespace {
 
@@ -56,6 +60,58 @@ TEST(Metrics, TrackingSafetyAndClearance) {
   EXPECT_EQ(m.evading, 1);
   EXPECT_EQ(m.following, 1);
   EXPECT_NEAR(m.order, 1.0, 1e-12);
+}
+
+TEST(Metrics, ClearancesEqualTheBruteForceMinimaOverEveryPair) {
+  // compute_metrics skips pairs by a box-distance bound; the minima, the
+  // per-obstacle clearances and the virtual-zone count must still be those of
+  // every (UAV, obstacle) pair. Mixed shapes, UAVs inside, near and far.
+  Rng rng(11, 3);
+  std::vector<ObstacleSpec> obstacles;
+  for (int k = 0; k < 30; ++k) {
+    ObstacleSpec o;
+    o.shape = static_cast<ShapeType>(k % 3);
+    o.center = {rng.uniform(-60, 60), rng.uniform(-60, 60), rng.uniform(0, 40)};
+    o.radius = rng.uniform(1, 12);
+    o.z_min = o.center.z() - rng.uniform(2, 30);
+    o.z_max = o.center.z() + rng.uniform(2, 30);
+    o.center.z() = 0.5 * (o.z_min + o.z_max);
+    o.size = {rng.uniform(1, 20), rng.uniform(1, 20), rng.uniform(1, 20)};
+    obstacles.push_back(o);
+  }
+  std::vector<UavState> uavs(400);
+  for (std::size_t i = 0; i < uavs.size(); ++i) {
+    uavs[i].position = {rng.uniform(-80, 80), rng.uniform(-80, 80), rng.uniform(-10, 60)};
+    uavs[i].V = 8;
+  }
+  uavs[0].position = obstacles[0].center;  // deep inside a cylinder
+  const std::vector<Mode> modes(uavs.size(), Mode::collective);
+  MetricsInput in;
+  in.uavs = uavs;
+  in.modes = modes;
+  in.obstacles = obstacles;
+  in.virtual_zone_clearance = 5;
+  std::vector<double> per;
+  const Metrics m = compute_metrics(in, per);
+
+  double want_min = std::numeric_limits<double>::infinity();
+  std::vector<double> want_per(obstacles.size(), want_min);
+  int want_zone = 0;
+  for (const UavState& u : uavs) {
+    double nearest = std::numeric_limits<double>::infinity();
+    for (std::size_t k = 0; k < obstacles.size(); ++k) {
+      const double d = obstacles[k].signed_distance(u.position, 0.0);
+      want_per[k] = std::min(want_per[k], d);
+      nearest = std::min(nearest, d);
+    }
+    want_min = std::min(want_min, nearest);
+    want_zone += nearest < in.virtual_zone_clearance;
+  }
+  EXPECT_EQ(m.min_obstacle_clearance, want_min);
+  EXPECT_LT(want_min, 0.0);
+  EXPECT_EQ(per, want_per);
+  EXPECT_EQ(m.virtual_zone_uavs, want_zone);
+  EXPECT_GT(want_zone, 10);
 }
 
 }  // namespace

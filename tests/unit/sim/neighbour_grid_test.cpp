@@ -34,5 +34,27 @@ TEST(NeighbourGrid, NegativeCoordinatesAndSinglePoint) {
   EXPECT_TRUE(got.empty());
 }
 
+TEST(NeighbourGrid, SmallerRadiiAndDenseClustersAgreeWithBruteForce) {
+  // Queries below the grid's maximum radius, a dense cluster (many per cell)
+  // and points exactly on cell boundaries (multiples of the half-radius cells).
+  Rng rng(5, 17);
+  std::vector<Vec3> pts;
+  for (int i = 0; i < 300; ++i) pts.emplace_back(rng.uniform(-4, 4), rng.uniform(-4, 4), rng.uniform(-4, 4));
+  for (int i = 0; i < 200; ++i) pts.emplace_back(rng.uniform(-60, 60), rng.uniform(-60, 60), rng.uniform(-60, 60));
+  for (int i = -3; i <= 3; ++i) pts.emplace_back(7.5 * i, -7.5 * i, 15.0 * i);
+  NeighbourGrid grid(15.0);
+  grid.build(pts);
+  std::vector<int> got;
+  for (double radius : {15.0, 7.5, 3.0, 0.5}) {
+    for (int i = 0; i < static_cast<int>(pts.size()); ++i) {
+      grid.query(i, radius, got);
+      std::vector<int> want;
+      for (int j = 0; j < static_cast<int>(pts.size()); ++j)
+        if (j != i && (pts[j] - pts[i]).squaredNorm() <= radius * radius) want.push_back(j);
+      ASSERT_EQ(got, want) << "point " << i << ", radius " << radius;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace starling

@@ -154,5 +154,28 @@ TEST_P(RayTargetShapes, RaysFromInsideSeeNothing) {
   }
 }
 
+TEST(CollisionWorld, ObstaclesSharingAMeshKeepTheirOwnDimensions) {
+  // Ray targets of one shape share a unit mesh scaled per obstacle: a small
+  // short cylinder next to a large tall one must be hit where its own
+  // geometry says, and not above its top.
+  ObstacleSpec small = cylinder_at(0, 0, 2);
+  small.z_min = 0;
+  small.z_max = 10;
+  small.center.z() = 5;
+  const ObstacleSpec large = cylinder_at(40, 0, 9);
+  CollisionWorld world({small, large}, 0, 0.5, 0.0);
+  world.sync(0.0, {});
+  const std::vector<int> both{0, 1};
+  const RayHit s = world.cast_ray({-10, 0.5, 5}, {10, 0.5, 5}, both);
+  ASSERT_TRUE(s.hit);
+  EXPECT_EQ(s.obstacle, 0);
+  EXPECT_NEAR(s.distance, 10 - std::sqrt(4 - 0.25), 1e-3);
+  EXPECT_FALSE(world.cast_ray({-10, 0, 10.5}, {10, 0, 10.5}, both).hit);  // just above its top
+  const RayHit l = world.cast_ray({20, 3, 200}, {40, 3, 200}, both);
+  ASSERT_TRUE(l.hit);
+  EXPECT_EQ(l.obstacle, 1);
+  EXPECT_NEAR(l.distance, 20 - std::sqrt(81 - 9), 1e-3);
+}
+
 }  // namespace
 }  // namespace starling
