@@ -38,7 +38,7 @@ def run(exe, scenario, out, sets=(), threads=1):
     with tempfile.TemporaryFile(mode="w+") as err:
         proc = subprocess.Popen(args, stdout=subprocess.DEVNULL, stderr=err, text=True)
         _, status, usage = os.wait4(proc.pid, 0)
-        proc.returncode = os.waitstatus_to_exitcode(status)
+        proc.returncode = os.waitstatus_to_exitcode(status)  # reaped here: tell Popen not to wait again
         if proc.returncode != 0:
             err.seek(0)
             sys.exit(f"bench: {' '.join(args)} failed ({proc.returncode}):\n{err.read()}")

@@ -42,16 +42,16 @@ Metrics compute_metrics(const MetricsInput& in, std::vector<double>& per_obstacl
   // an obstacle's bounding box, the distance to the box is a lower bound of
   // the signed distance, so a pair whose bound cannot lower the obstacle's
   // minimum, the global minimum or this UAV's virtual-zone test is skipped.
-  const std::size_t m_count = in.obstacles.size();
-  std::vector<Vec3> centers(m_count), half(m_count);
-  for (std::size_t k = 0; k < m_count; ++k) {
+  const std::size_t obstacle_count = in.obstacles.size();
+  std::vector<Vec3> centers(obstacle_count), half(obstacle_count);
+  for (std::size_t k = 0; k < obstacle_count; ++k) {
     centers[k] = in.obstacles[k].center_at(in.t);
     half[k] = in.obstacles[k].half_extents();
   }
   for (std::size_t i = 0; i < n; ++i) {
     const Vec3& p = in.uavs[i].position;
     double nearest = inf;
-    for (std::size_t k = 0; k < m_count; ++k) {
+    for (std::size_t k = 0; k < obstacle_count; ++k) {
       const double box2 = ((p - centers[k]).cwiseAbs() - half[k]).cwiseMax(0.0).squaredNorm();
       if (box2 > 0.0) {
         double needed = std::max(per_obstacle_clearance[k], m.min_obstacle_clearance);

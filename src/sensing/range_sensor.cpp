@@ -8,8 +8,7 @@ RangeSensor::RangeSensor(const SensorConfig& config) : config_(config) {
   const double spread = config.elevation_spread_deg * kPi / 180.0;
   for (int j = 0; j < config.elevation_rays; ++j) {
     const double e = config.elevation_rays == 1 ? 0.0 : -0.5 * spread + spread * j / (config.elevation_rays - 1);
-    for (int k = 0; k < config.azimuth_rays; ++k)
-    {
+    for (int k = 0; k < config.azimuth_rays; ++k) {
       const double a = 2.0 * kPi * k / config.azimuth_rays;
       directions_.push_back({a, e, std::cos(a), std::sin(a), std::cos(e), std::sin(e)});
     }
