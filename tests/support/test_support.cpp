@@ -26,6 +26,16 @@ std::filesystem::path scratch_dir(const std::string& tag) {
   return dir;
 }
 
+ObstacleSpec tall_cylinder(double x, double y, double r) {
+  ObstacleSpec o;
+  o.shape = ShapeType::cylinder;
+  o.radius = r;
+  o.z_min = -50;
+  o.z_max = 400;
+  o.center = {x, y, 175};
+  return o;
+}
+
 Scenario shipped_scenario(const std::string& name, const std::vector<std::string>& overrides) {
   std::vector<Override> o;
   for (const auto& s : overrides) o.push_back(Override::parse(s));

@@ -19,6 +19,8 @@ std::filesystem::path source_path(const std::string& relative);
 std::filesystem::path scratch_dir(const std::string& tag = "");
 /// Loads a shipped scenario with overrides given as "key=value" strings.
 Scenario shipped_scenario(const std::string& name, const std::vector<std::string>& overrides = {});
+/// A static vertical cylinder of radius r at (x, y), spanning z in [-50, 400] like the paper's.
+ObstacleSpec tall_cylinder(double x, double y, double r);
 
 struct CommandResult {
   int exit_code = -1;

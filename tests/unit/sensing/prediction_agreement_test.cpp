@@ -13,6 +13,7 @@
 #include "starling/sensing/oracle_sensor.hpp"
 #include "starling/sensing/perception.hpp"
 #include "starling/sensing/range_sensor.hpp"
+#include "support/test_support.hpp"
 
 namespace starling {
 namespace {
@@ -24,13 +25,7 @@ struct Agreement {
 };
 
 Agreement sweep(double radius, double surface_lo, double surface_hi) {
-  ObstacleSpec o;
-  o.shape = ShapeType::cylinder;
-  o.radius = radius;
-  o.z_min = -50;
-  o.z_max = 400;
-  o.center = {0, 0, 175};
-  const std::vector<ObstacleSpec> obstacles{o};
+  const std::vector<ObstacleSpec> obstacles{test::tall_cylinder(0, 0, radius)};
   SensorConfig cfg;  // the paper fan: 36 x 5 over +-30 deg, 15 m
   CollisionWorld world(obstacles, 1, 0.5, 0.0);
   RangeSensor sensor(cfg);
@@ -69,31 +64,25 @@ Agreement sweep(double radius, double surface_lo, double surface_hi) {
   return a;
 }
 
-TEST(PredictionAgreement, RaycastDecidesAsTheOracleWithinTenMetres) {
+/// Sweeps radii 4, 10 and 25 m over surface distances [lo, hi] and checks the
+/// disagreement rate and how far from the cone boundary disagreements lie.
+void expect_agreement(double surface_lo, double surface_hi, double max_rate, double max_boundary_distance) {
   for (double radius : {4.0, 10.0, 25.0}) {
-    const Agreement a = sweep(radius, 0.5, 10.0);
+    const Agreement a = sweep(radius, surface_lo, surface_hi);
     const double rate = static_cast<double>(a.disagreements) / a.cases;
-    std::cout << "radius " << radius << " m, surface 0.5-10 m: " << a.disagreements << " of " << a.cases
-              << " decisions differ (" << 100 * rate << " %), worst " << a.worst_boundary_distance
+    std::cout << "radius " << radius << " m, surface " << surface_lo << "-" << surface_hi << " m: " << a.disagreements
+              << " of " << a.cases << " decisions differ (" << 100 * rate << " %), worst " << a.worst_boundary_distance
               << " rad from the cone boundary\n";
-    // Measured at 94c13a0: no disagreement for any radius.
-    EXPECT_LT(rate, 0.005) << "radius " << radius;
-    EXPECT_LT(a.worst_boundary_distance, 0.05) << "radius " << radius;
+    EXPECT_LT(rate, max_rate) << "radius " << radius;
+    EXPECT_LT(a.worst_boundary_distance, max_boundary_distance) << "radius " << radius;
   }
 }
 
-TEST(PredictionAgreement, FarReadingsDisagreeOnlyNearTheBoundary) {
-  for (double radius : {4.0, 10.0, 25.0}) {
-    const Agreement a = sweep(radius, 10.0, 14.5);
-    const double rate = static_cast<double>(a.disagreements) / a.cases;
-    std::cout << "radius " << radius << " m, surface 10-14.5 m: " << a.disagreements << " of " << a.cases
-              << " decisions differ (" << 100 * rate << " %), worst " << a.worst_boundary_distance
-              << " rad from the cone boundary\n";
-    // Measured at 94c13a0 (finer sweep): 0.15-0.45 % of decisions, at most 0.25 rad from the boundary.
-    EXPECT_LT(rate, 0.02) << "radius " << radius;
-    EXPECT_LT(a.worst_boundary_distance, 0.35) << "radius " << radius;
-  }
-}
+// Measured at 94c13a0: no disagreement for any radius.
+TEST(PredictionAgreement, RaycastDecidesAsTheOracleWithinTenMetres) { expect_agreement(0.5, 10.0, 0.005, 0.05); }
+
+// Measured at 94c13a0 (finer sweep): 0.15-0.45 % of decisions, at most 0.25 rad from the boundary.
+TEST(PredictionAgreement, FarReadingsDisagreeOnlyNearTheBoundary) { expect_agreement(10.0, 14.5, 0.02, 0.35); }
 
 }  // namespace
 }  // namespace starling

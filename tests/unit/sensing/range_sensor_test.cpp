@@ -5,19 +5,10 @@
 #include <cmath>
 
 #include "starling/sensing/perception.hpp"
+#include "support/test_support.hpp"
 
 namespace starling {
 namespace {
-
-ObstacleSpec cylinder(double x, double y, double r) {
-  ObstacleSpec o;
-  o.shape = ShapeType::cylinder;
-  o.radius = r;
-  o.z_min = -50;
-  o.z_max = 400;
-  o.center = {x, y, 175};
-  return o;
-}
 
 /// Distance along a horizontal ray from the origin at angle a to a vertical
 /// cylinder of radius r centred at (cx, cy); NaN if it misses.
@@ -39,7 +30,7 @@ TEST_P(RayTargets, HorizontalRaysReturnAnalyticDistancesToACylinder) {
   cfg.elevation_rays = 1;
   cfg.azimuth_rays = 360;
   cfg.range = 15;
-  CollisionWorld world({cylinder(12, 3, 4)}, 1, 0.5, 0.0, GetParam());
+  CollisionWorld world({test::tall_cylinder(12, 3, 4)}, 1, 0.5, 0.0, GetParam());
   const std::vector<Vec3> uav{Vec3(0, 0, 10)};
   world.sync(0.0, uav);
   RangeSensor sensor(cfg);
@@ -67,7 +58,7 @@ TEST_P(RayTargets, HorizontalRaysReturnAnalyticDistancesToACylinder) {
 
 TEST(RangeSensor, CastsNoRayWithoutObstaclesInRange) {
   SensorConfig cfg;
-  CollisionWorld world({cylinder(100, 0, 5)}, 1, 0.5, 0.0);
+  CollisionWorld world({test::tall_cylinder(100, 0, 5)}, 1, 0.5, 0.0);
   const std::vector<Vec3> uav{Vec3::Zero()};
   world.sync(0.0, uav);
   RangeSensor sensor(cfg);
@@ -82,7 +73,7 @@ TEST(RangeSensor, FanIsFixedInTheHeadingFrame) {
   SensorConfig cfg;
   cfg.elevation_rays = 1;
   cfg.azimuth_rays = 4;
-  CollisionWorld world({cylinder(0, 10, 2)}, 1, 0.5, 0.0);  // straight along +y
+  CollisionWorld world({test::tall_cylinder(0, 10, 2)}, 1, 0.5, 0.0);  // straight along +y
   const std::vector<Vec3> uav{Vec3::Zero()};
   world.sync(0.0, uav);
   RangeSensor sensor(cfg);
@@ -97,7 +88,7 @@ TEST(RangeSensor, FanIsFixedInTheHeadingFrame) {
 TEST(Perception, CircleFitRecoversACylinderFromItsHits) {
   SensorConfig cfg;  // the default fan: 36 x 5
   const Vec2 centre(9, -7);
-  CollisionWorld world({cylinder(centre.x(), centre.y(), 6)}, 1, 0.5, 0.0);
+  CollisionWorld world({test::tall_cylinder(centre.x(), centre.y(), 6)}, 1, 0.5, 0.0);
   const std::vector<Vec3> uav{Vec3(0, 0, 20)};
   world.sync(0.0, uav);
   RangeSensor sensor(cfg);
@@ -141,7 +132,7 @@ TEST(Perception, VelocityIsEstimatedFromSuccessiveReadings) {
   std::vector<int> scratch;
   std::vector<RayReading> rays;
   const std::vector<Vec3> uav{Vec3(0, 0, 0)};
-  ObstacleSpec o = cylinder(12, 0, 4);
+  ObstacleSpec o = test::tall_cylinder(12, 0, 4);
   o.motion.type = MotionType::constant_velocity;
   o.motion.velocity = {0, 5, 0};
   CollisionWorld world({o}, 1, 0.5, 0.0);
@@ -165,7 +156,7 @@ TEST(Perception, AStaticObstacleComingIntoViewDoesNotAppearToMove) {
   SensorConfig cfg;
   RangeSensor sensor(cfg);
   Perception p(cfg);
-  CollisionWorld world({cylinder(0, 0, 10)}, 1, 0.5, 0.0);
+  CollisionWorld world({test::tall_cylinder(0, 0, 10)}, 1, 0.5, 0.0);
   std::vector<int> scratch;
   std::vector<RayReading> rays;
   std::vector<ObstacleEstimate> est;

@@ -5,21 +5,13 @@
 #include <cmath>
 #include <tuple>
 
+#include "support/test_support.hpp"
+
 namespace starling {
 namespace {
 
-ObstacleSpec cylinder_at(double x, double y, double r) {
-  ObstacleSpec o;
-  o.shape = ShapeType::cylinder;
-  o.radius = r;
-  o.z_min = -50;
-  o.z_max = 400;
-  o.center = {x, y, 175};
-  return o;
-}
-
 TEST(CollisionWorld, CountsAUavInsideAnObstacleZoneAndNotOneOutside) {
-  CollisionWorld world({cylinder_at(0, 0, 10)}, 2, 0.5, 0.0);
+  CollisionWorld world({test::tall_cylinder(0, 0, 10)}, 2, 0.5, 0.0);
   const std::vector<Vec3> uavs{Vec3(9.0, 0, 10), Vec3(12.0, 0, 10)};
   world.sync(0.0, uavs);
   const ContactReport r = world.check_contacts();
@@ -31,10 +23,10 @@ TEST(CollisionWorld, CountsAUavInsideAnObstacleZoneAndNotOneOutside) {
 
 TEST(CollisionWorld, SafetyMarginInflatesTheZone) {
   const std::vector<Vec3> uav{Vec3(12.0, 0, 10)};  // body surface 1.5 m from the cylinder
-  CollisionWorld tight({cylinder_at(0, 0, 10)}, 1, 0.5, 1.0);
+  CollisionWorld tight({test::tall_cylinder(0, 0, 10)}, 1, 0.5, 1.0);
   tight.sync(0.0, uav);
   EXPECT_EQ(tight.check_contacts().obstacle_pairs, 0);
-  CollisionWorld wide({cylinder_at(0, 0, 10)}, 1, 0.5, 2.0);
+  CollisionWorld wide({test::tall_cylinder(0, 0, 10)}, 1, 0.5, 2.0);
   wide.sync(0.0, uav);
   EXPECT_EQ(wide.check_contacts().obstacle_pairs, 1);
 }
@@ -50,7 +42,7 @@ TEST(CollisionWorld, UavBodiesTouchBelowTwiceTheirRadius) {
 }
 
 TEST(CollisionWorld, MovingObstaclesAreWhereTheirPathSays) {
-  ObstacleSpec o = cylinder_at(0, 0, 2);
+  ObstacleSpec o = test::tall_cylinder(0, 0, 2);
   o.motion.type = MotionType::constant_velocity;
   o.motion.velocity = {10, 0, 0};
   CollisionWorld world({o}, 1, 0.5, 0.0);
@@ -90,7 +82,7 @@ struct ShapeCase {
   double half_extent;  ///< centre-to-surface distance along each axis
 };
 
-ShapeCase cylinder_case() { return {cylinder_at(0, 0, 4), 4.0}; }
+ShapeCase cylinder_case() { return {test::tall_cylinder(0, 0, 4), 4.0}; }
 ShapeCase sphere_case() {
   ObstacleSpec s;
   s.shape = ShapeType::sphere;
@@ -158,11 +150,11 @@ TEST(CollisionWorld, ObstaclesSharingAMeshKeepTheirOwnDimensions) {
   // Ray targets of one shape share a unit mesh scaled per obstacle: a small
   // short cylinder next to a large tall one must be hit where its own
   // geometry says, and not above its top.
-  ObstacleSpec small = cylinder_at(0, 0, 2);
+  ObstacleSpec small = test::tall_cylinder(0, 0, 2);
   small.z_min = 0;
   small.z_max = 10;
   small.center.z() = 5;
-  const ObstacleSpec large = cylinder_at(40, 0, 9);
+  const ObstacleSpec large = test::tall_cylinder(40, 0, 9);
   CollisionWorld world({small, large}, 0, 0.5, 0.0);
   world.sync(0.0, {});
   const std::vector<int> both{0, 1};
