@@ -2,15 +2,16 @@
 """Measures the performance targets of docs/PERFORMANCE.md with the real CLI and
 writes bench/results.json. Standard library only.
 
-  python3 scripts/bench.py [--exe build/src/cli/starling] [--repeats 5] [--murmuration-seconds 5] [--plot PNG]
+  python3 scripts/bench.py [--exe build/src/cli/starling] [--repeats 5] [--murmuration-seconds 5]
+                           [--murmuration-repeats 3] [--plot PNG]
 
 Targets:
   1. scenarios/obstacle_dense.yaml, whole run with recording: wall time, median of N.
-  2. scenarios/murmuration.yaml with 2 threads: real-time factor and peak memory.
+  2. scenarios/murmuration.yaml with 2 threads: real-time factor (median) and peak memory.
   3. cost per UAV-step from 100 to 10,000 UAVs at the same density (murmuration's
      initial density, box scaled with the cube root of the count); the curve is
      plotted to docs/img/performance_cost_curve.png.
-  4. 1 vs 2 threads on target 2: speed-up, and byte-identical outputs.
+  4. 1 vs 2 threads on target 2: speed-up of the medians, and byte-identical outputs.
 Each run's wall time is the run's own (timing.json), so process start-up is excluded.
 """
 import argparse
@@ -61,6 +62,7 @@ def main():
     ap.add_argument("--exe", default=os.path.join(ROOT, "build/src/cli/starling"))
     ap.add_argument("--repeats", type=int, default=5)
     ap.add_argument("--murmuration-seconds", type=float, default=5.0, help="simulated seconds of the 10,000-UAV runs")
+    ap.add_argument("--murmuration-repeats", type=int, default=3, help="runs per thread count of target 2 (medians)")
     ap.add_argument("--out", default=os.path.join(ROOT, "bench/results.json"))
     ap.add_argument("--plot", default=os.path.join(ROOT, "docs/img/performance_cost_curve.png"),
                     help="PNG of the cost curve (gnuplot); empty to skip")
@@ -87,24 +89,32 @@ def main():
         print(f"target 1 ({threads} thread(s)): median {med:.3f} s for 40 s simulated "
               f"({summary['simulated_seconds'] / med:.0f}x real time)", file=sys.stderr)
 
-    # 2 and 4. murmuration with 1 and 2 threads; outputs must be identical.
-    mur = {}
-    for threads in (1, 2):
-        out = os.path.join(work, f"mur_{threads}")
-        timing, summary, peak = run(args.exe, scen("murmuration"), out, [f"duration={args.murmuration_seconds}"], threads)
-        mur[threads] = (timing, summary, peak, out)
-        print(f"murmuration ({threads} thread(s)): {timing['real_time_factor']:.3f}x real time, "
-              f"peak RSS so far {peak / 1024:.0f} MiB", file=sys.stderr)
-    t2, s2, peak2, out2 = mur[2]
-    t1, _, _, out1 = mur[1]
+    # 2 and 4. murmuration with 1 and 2 threads, interleaved so that a change in
+    # the machine's load hits both alike; medians; outputs must be identical.
+    mur = {1: [], 2: []}
+    for k in range(args.murmuration_repeats):
+        for threads in (1, 2):
+            out = os.path.join(work, f"mur_{threads}_{k}")
+            timing, summary, peak = run(args.exe, scen("murmuration"), out, [f"duration={args.murmuration_seconds}"],
+                                        threads)
+            mur[threads].append((timing["wall_seconds"], summary, peak, out))
+            print(f"murmuration ({threads} thread(s), run {k + 1}): {timing['real_time_factor']:.3f}x real time, "
+                  f"peak RSS {peak / 1024:.0f} MiB", file=sys.stderr)
+    wall = {t: statistics.median(r[0] for r in runs) for t, runs in mur.items()}
+    s2 = mur[2][0][1]
+    peak2 = max(r[2] for r in mur[2])
+    out1, out2 = mur[1][0][3], mur[2][0][3]
     identical = all(filecmp.cmp(os.path.join(out1, f), os.path.join(out2, f), shallow=False)
                     for f in ("trajectory.csv", "metrics.csv", "obstacles.csv", "leader.csv", "summary.json"))
+    steps2 = s2["steps"]
     results["target2_murmuration_threads2"] = {
-        "simulated_seconds": s2["simulated_seconds"], "wall_seconds": t2["wall_seconds"],
-        "real_time_factor": t2["real_time_factor"], "steps_per_second": t2["steps_per_second"],
-        "uav_steps_per_second": t2["steps_per_second"] * s2["uav_count"], "peak_rss_mib": peak2 / 1024,
+        "simulated_seconds": s2["simulated_seconds"], "runs": len(mur[2]), "wall_seconds_median": wall[2],
+        "wall_seconds_min": min(r[0] for r in mur[2]), "wall_seconds_max": max(r[0] for r in mur[2]),
+        "real_time_factor": s2["simulated_seconds"] / wall[2], "steps_per_second": steps2 / wall[2],
+        "uav_steps_per_second": steps2 * s2["uav_count"] / wall[2], "peak_rss_mib": peak2 / 1024,
         "target_real_time_factor": 2.0, "target_peak_rss_mib": 1024}
-    results["target4_threads"] = {"speedup_2_over_1": t1["wall_seconds"] / t2["wall_seconds"],
+    results["target4_threads"] = {"speedup_2_over_1": wall[1] / wall[2], "wall_seconds_median_1": wall[1],
+                                  "wall_seconds_median_2": wall[2],
                                   "outputs_identical": identical, "target_speedup": 1.7}
 
     # 3. Cost per UAV-step over n at murmuration's density.
