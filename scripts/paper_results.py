@@ -42,6 +42,8 @@ VARIANTS = [
     ("calibrated, c5 = 8 (A11 larger gain)", "starling", ["controller.profile=calibrated", "controller.c5=8"]),
     ("calibrated, position_form per_metre (A2)", "starling",
      ["controller.profile=calibrated", "controller.position_form=per_metre"]),
+    ("calibrated, vehicle.rear_command_turn (extension)", "starling",
+     ["controller.profile=calibrated", "vehicle.rear_command_turn=true"]),
 ]
 
 

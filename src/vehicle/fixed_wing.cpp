@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cassert>
+#include <cmath>
 
 namespace starling {
 
@@ -9,8 +10,14 @@ AutopilotCommand solve_instruction(const UavState& s, const Vec3& u, const Vehic
   assert(s.V > 0.0);
   const double c = std::cos(s.psi), sn = std::sin(s.psi);
   AutopilotCommand cmd;
-  cmd.V_c = p.tau_v * (c * u.x() + sn * u.y()) + s.V;
-  cmd.psi_c = p.tau_psi / s.V * (-sn * u.x() + c * u.y()) + s.psi;
+  const double along = c * u.x() + sn * u.y();    // u_parallel
+  double across = -sn * u.x() + c * u.y();        // u_perp: the only part that turns the UAV in (24)
+  if (p.rear_command_turn && along < 0.0) {
+    // Behind the UAV: turn toward the command (left when it is straight behind).
+    across = (across >= 0.0 ? 1.0 : -1.0) * std::hypot(u.x(), u.y());
+  }
+  cmd.V_c = p.tau_v * along + s.V;
+  cmd.psi_c = p.tau_psi / s.V * across + s.psi;
   cmd.h_c = p.tau_h * u.z() + s.position.z() + p.tau_h / p.tau_hdot * s.hdot;
   return cmd;
 }

@@ -17,6 +17,10 @@ struct VehicleParams {
   double glide_min = -5.0;  ///< m/s, lambda_glide < 0
   double g = 10.0;          ///< m/s^2
   double body_radius = 0.5; ///< m, radius of the UAV's collision sphere
+  /// Extension, off by default (the paper's solver): a command pointing behind
+  /// the UAV turns it toward the command with the command's full horizontal
+  /// magnitude, instead of by its lateral component only.
+  bool rear_command_turn = false;
 
   void visit(ParamVisitor& v) {
     v.number("tau_v", tau_v, Bound::positive(), "s, airspeed time constant");
@@ -31,6 +35,8 @@ struct VehicleParams {
              "m/s, minimum (most negative) climb rate");
     v.number("g", g, Bound::positive(), "m/s^2, gravity");
     v.number("body_radius", body_radius, Bound::positive(), "m, collision sphere radius");
+    v.flag("rear_command_turn", rear_command_turn,
+           "extension: a command behind the UAV turns it toward the command at its full magnitude");
   }
 };
 

@@ -127,3 +127,28 @@ TEST(FixedWing, TurnRateLimitMatchesReferenceValues) {
 
 }  // namespace
 }  // namespace starling
+
+namespace starling {
+namespace {
+
+TEST(InstructionSolver, RearCommandsTurnOnlyWithTheExtension) {
+  // Heading +x at 10 m/s; a command straight behind and one behind to the right.
+  UavState s;
+  s.V = 10;
+  VehicleParams paper;
+  VehicleParams turning;
+  turning.rear_command_turn = true;
+  // (24): straight behind gives no turn at all, only a speed command.
+  EXPECT_DOUBLE_EQ(solve_instruction(s, {-4, 0, 0}, paper).psi_c, 0.0);
+  // With the extension it turns left (straight behind) at the command's magnitude...
+  EXPECT_DOUBLE_EQ(solve_instruction(s, {-4, 0, 0}, turning).psi_c, paper.tau_psi / 10 * 4);
+  // ...and right when the command is behind to the right, with |u| = 5.
+  EXPECT_DOUBLE_EQ(solve_instruction(s, {-3, -4, 0}, turning).psi_c, -paper.tau_psi / 10 * 5);
+  EXPECT_DOUBLE_EQ(solve_instruction(s, {-3, -4, 0}, paper).psi_c, -paper.tau_psi / 10 * 4);
+  // The speed command and commands ahead are the paper's either way.
+  EXPECT_DOUBLE_EQ(solve_instruction(s, {-3, -4, 0}, turning).V_c, solve_instruction(s, {-3, -4, 0}, paper).V_c);
+  EXPECT_DOUBLE_EQ(solve_instruction(s, {2, 1, 0}, turning).psi_c, solve_instruction(s, {2, 1, 0}, paper).psi_c);
+}
+
+}  // namespace
+}  // namespace starling
