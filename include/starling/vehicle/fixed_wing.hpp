@@ -34,7 +34,9 @@ struct LimitHits {
 inline Vec3 velocity_vector(const UavState& s) { return {s.V * std::cos(s.psi), s.V * std::sin(s.psi), s.hdot}; }
 
 /// Control-instruction solver, eq. (24): maps an acceleration command u for
-/// the double integrator to autopilot commands. @pre s.V > 0.
+/// the double integrator to autopilot commands. With params.rear_command_turn
+/// (an extension, off by default) a command behind the UAV turns it toward the
+/// command at its full horizontal magnitude. @pre s.V > 0.
 AutopilotCommand solve_instruction(const UavState& s, const Vec3& u, const VehicleParams& params);
 
 /// One explicit-Euler step of eq. (14) with the limits of eq. (15) applied to
