@@ -55,15 +55,23 @@ std::string yaml_text(const YAML::Node& n) {
   return out.c_str();
 }
 
-std::vector<BaseScenario> read_bases(const std::string& source, const std::string& dir, const YAML::Node& n) {
+/// A scalar or a non-empty list of them, as a list; anything else fails with `expected`.
+std::vector<YAML::Node> one_or_more(const std::string& source, const YAML::Node& n, const std::string& key,
+                                    const std::string& expected) {
   std::vector<YAML::Node> items;
   if (n.IsScalar()) {
     items.push_back(n);
   } else if (n.IsSequence() && n.size() > 0) {
     for (const auto& e : n) items.push_back(e);
   } else {
-    fail(source, n, "base", "expected a scenario file path or a non-empty list of them");
+    fail(source, n, key, expected);
   }
+  return items;
+}
+
+std::vector<BaseScenario> read_bases(const std::string& source, const std::string& dir, const YAML::Node& n) {
+  const std::vector<YAML::Node> items =
+      one_or_more(source, n, "base", "expected a scenario file path or a non-empty list of them");
   std::vector<BaseScenario> bases;
   std::set<std::string> seen;
   for (std::size_t i = 0; i < items.size(); ++i) {
@@ -89,14 +97,8 @@ std::vector<BaseScenario> read_bases(const std::string& source, const std::strin
 }
 
 std::vector<std::string> read_controllers(const std::string& source, const YAML::Node& n) {
-  std::vector<YAML::Node> items;
-  if (n.IsScalar()) {
-    items.push_back(n);
-  } else if (n.IsSequence() && n.size() > 0) {
-    for (const auto& e : n) items.push_back(e);
-  } else {
-    fail(source, n, "controllers", "expected a controller type or a non-empty list of them");
-  }
+  const std::vector<YAML::Node> items =
+      one_or_more(source, n, "controllers", "expected a controller type or a non-empty list of them");
   std::vector<std::string> known;
   for (auto t : controller_types()) known.emplace_back(t);
   std::vector<std::string> out;
