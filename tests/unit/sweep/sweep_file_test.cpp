@@ -59,6 +59,9 @@ TEST(SweepFile, RefusalsNameFileLineColumnAndKey) {
   EXPECT_EQ(refusal("base: dynamic_threat.yaml\ncontrollers: [starling, olfati_sabre]\n"),
             "s.yaml:2:25: controllers.1: unknown controller type 'olfati_sabre' (did you mean 'olfati_saber'?); expected one "
             "of starling, olfati_saber, leader_tracking");
+  EXPECT_EQ(refusal("base: []\n"), "s.yaml:1:7: base: expected a scenario file path or a non-empty list of them");
+  EXPECT_EQ(refusal("base: dynamic_threat.yaml\ncontrollers: {a: 1}\n"),
+            "s.yaml:2:14: controllers: expected a controller type or a non-empty list of them");
   EXPECT_EQ(refusal("base: dynamic_threat.yaml\nseeds: 0\n"), "s.yaml:2:8: seeds: expected an integer >= 1, got '0'");
   EXPECT_EQ(refusal("base: dynamic_threat.yaml\nseeds: [1, 1]\n"), "s.yaml:2:12: seeds.1: seed 1 is listed twice");
   EXPECT_EQ(refusal("base: dynamic_threat.yaml\ngrid: {swarm.count: []}\n"),
