@@ -24,10 +24,6 @@ constexpr int kGroupUav = 1 << 0;
 constexpr int kGroupObstacle = 1 << 1;
 constexpr int kGroupZone = 1 << 2;
 
-// Segments per ring of a tessellated sphere at most: 512 x 256 rings is 262k
-// triangles (about 40 MB); uncapped, a 60 m sphere took 2,500 segments and 490 MB.
-constexpr int kMaxSphereSegments = 512;
-
 // User index encoding: UAVs are >= 0, obstacle objects -(index + 1).
 int obstacle_tag(int index) { return -(index + 1); }
 
@@ -118,11 +114,7 @@ CollisionWorld::CollisionWorld(const std::vector<ObstacleSpec>& obstacles, int u
     }
     for (ShapeType shape : {ShapeType::cylinder, ShapeType::sphere, ShapeType::box}) {
       const double r = largest[static_cast<std::size_t>(shape)];
-      int segments = r > 0.0 ? circle_segments(r, ray_mesh_tolerance) : 16;
-      // A sphere has ~segments^2 triangles: beyond the cap (radii over about
-      // 10 m at the default tolerance) its chord error is r (1 - cos(pi / cap)).
-      if (shape == ShapeType::sphere) segments = std::min(segments, kMaxSphereSegments);
-      w.unit_meshes.push_back(make_unit_surface_mesh(shape, segments));
+      w.unit_meshes.push_back(make_unit_surface_mesh(shape, r > 0.0 ? circle_segments(r, ray_mesh_tolerance) : 16));
     }
   }
   for (std::size_t i = 0; i < obstacles.size(); ++i) {

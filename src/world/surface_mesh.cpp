@@ -70,7 +70,7 @@ SurfaceMesh make_unit_surface_mesh(ShapeType shape, int segments) {
       add_cylinder(*mesh.triangles, 1.0, 1.0, segments);
       break;
     case ShapeType::sphere:
-      add_sphere(*mesh.triangles, 1.0, segments);
+      add_sphere(*mesh.triangles, 1.0, std::min(segments, kMaxSphereSegments));
       break;
     case ShapeType::box:
       add_box(*mesh.triangles, Vec3::Ones());

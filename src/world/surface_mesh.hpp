@@ -24,6 +24,11 @@ struct SurfaceMesh {
   std::unique_ptr<btTriangleMesh> triangles;
   std::unique_ptr<btBvhTriangleMeshShape> shape;
 };
+/// Spheres use at most this many segments per ring: they have ~segments^2
+/// triangles (512 x 256 rings is 262k, about 40 MB; uncapped, a 60 m sphere took
+/// 2,500 segments and 490 MB). Beyond it (radii over about 10 m at the default
+/// tolerance) a sphere's chord error is r (1 - cos(pi / 512)).
+inline constexpr int kMaxSphereSegments = 512;
 SurfaceMesh make_unit_surface_mesh(ShapeType shape, int segments);
 
 /// The scale that maps the unit mesh of o's shape onto o.
