@@ -75,10 +75,10 @@ void BM_RayFan(benchmark::State& state) {
   world.sync(0.0, uav);
   RangeSensor sensor(SensorConfig{});
   std::vector<int> candidates;
-  std::vector<RayReading> rays;
+  SensorReading reading;
   for (auto _ : state) {
-    sensor.scan(world, uav[0], 0.0, candidates, rays);
-    benchmark::DoNotOptimize(rays.data());
+    sensor.scan(world, uav[0], 0.0, 0.0, {}, candidates, reading);
+    benchmark::DoNotOptimize(reading.ranges.data());
   }
 }
 BENCHMARK(BM_RayFan)->Unit(benchmark::kMicrosecond);

@@ -31,11 +31,14 @@ SceneSnapshot snapshot_from_simulation(const Simulation& sim, int watched_uav) {
   if (watched_uav >= 0 && static_cast<std::size_t>(watched_uav) < uavs.size()) {
     s.watched_uav = watched_uav;
     const UavState& u = uavs[static_cast<std::size_t>(watched_uav)];
-    // The fan as the UAV holds it now: free rays from its current pose, hits where they landed.
-    for (const RayReading& r : sim.watched_rays()) {
-      const double a = u.psi + r.azimuth;
-      const Vec3 dir(std::cos(r.elevation) * std::cos(a), std::cos(r.elevation) * std::sin(a), std::sin(r.elevation));
-      s.rays.push_back({r.hit.hit ? r.hit.point : Vec3(u.position + sc.sensor.range * dir), r.hit.hit});
+    // The last scan drawn from the UAV's current pose: free rays at full
+    // length, returned rays to their range.
+    const SensorReading& reading = sim.watched_reading();
+    const RayFan& fan = sim.ray_fan();
+    for (std::size_t r = 0; r < reading.ranges.size() && r < fan.size(); ++r) {
+      const bool hit = std::isfinite(reading.ranges[r]);
+      const Vec3 dir = fan.direction(r, u.psi);
+      s.rays.push_back({Vec3(u.position + (hit ? reading.ranges[r] : sc.sensor.range) * dir), hit});
     }
   }
   return s;

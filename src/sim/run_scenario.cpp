@@ -69,6 +69,12 @@ nlohmann::ordered_json make_summary(const Scenario& s, const Simulation& sim, co
   for (auto& [k, v] : metrics.items()) j[k] = v;
   const LimitCounts& lim = sim.limit_counts();
   j["limit_hits"] = {{"turn_rate", lim.turn_rate}, {"speed", lim.speed}, {"climb_rate", lim.climb}};
+  const PerceptionTotals per = sim.perception_totals();
+  j["perception"] = {{"readings", per.readings},
+                     {"returns", per.returns},
+                     {"dropped_returns", per.dropped_returns},
+                     {"tracks_confirmed", per.tracks_confirmed},
+                     {"tracks_dropped", per.tracks_dropped}};
   return j;
 }
 

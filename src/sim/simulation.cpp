@@ -22,7 +22,9 @@ namespace {
 
 struct Scratch {
   std::vector<int> candidates;
-  std::vector<RayReading> rays;
+  SensorReading reading;
+  PerceptionScratch perception;
+  std::vector<ObstacleEstimate> truth;
   std::vector<NeighbourBroadcast> inbox;  ///< the deciding UAV's received broadcasts
 };
 
@@ -76,6 +78,9 @@ Simulation::Simulation(const Scenario& scenario, int threads)
   next_modes_.resize(n);
   hits_.resize(n);
   nearest_.resize(n);
+  sensed_.resize(n);
+  if (scenario.sensor.latency > 0.0 && scenario.sensor.type == SensorType::raycast)
+    delays_.assign(n, ReadingDelay(scenario.sensor.latency, scenario.sensor.rate_hz));
   for (std::size_t i = 0; i < n; ++i) positions_[i] = uavs_[i].position;
   world_.sync(0.0, positions_);
   communicate();
@@ -99,21 +104,48 @@ void Simulation::sense() {
   const double t = time();
   const bool due = sensor_due(step_);
   const bool oracle = scenario_.sensor.type == SensorType::oracle;
+  const bool delayed = !delays_.empty();
   parallel_->for_each(uavs_.size(), [&](std::size_t i, Scratch& s) {
     const UavState& u = uavs_[i];
-    if (due) {
-      if (oracle) {
-        std::vector<ObstacleEstimate> truth;
-        oracle_estimates(scenario_.obstacles, t, u.position, scenario_.sensor.range, truth);
-        perception_[i].update_from_truth(t, std::move(truth));
+    Perception& perception = perception_[i];
+    if (due && oracle) {
+      oracle_estimates(scenario_.obstacles, t, u.position, scenario_.sensor.range, s.truth);
+      perception.update_from_truth(t, s.truth);
+      ++sensed_[i].readings;
+    } else if (due) {
+      const ScanKey key{scenario_.seed, i, static_cast<std::uint64_t>(step_)};
+      const ScanCounts c = sensor_.scan(world_, u.position, u.psi, t, key, s.candidates, s.reading);
+      sensed_[i].returns += c.returns;
+      sensed_[i].dropped_returns += c.dropped;
+      if (static_cast<int>(i) == watched_uav_) watched_reading_ = s.reading;
+      if (delayed) {
+        delays_[i].push(s.reading);
       } else {
-        sensor_.scan(world_, u.position, u.psi, s.candidates, s.rays);
-        perception_[i].update_from_rays(t, u.position, s.rays);
-        if (static_cast<int>(i) == watched_uav_) watched_rays_ = s.rays;
+        perception.update(sensor_.fan(), s.reading, s.perception);
+        ++sensed_[i].readings;
       }
     }
-    perception_[i].estimates_at(t, u.position, estimates_[i]);
+    if (delayed) {
+      for (const SensorReading* r = delays_[i].arrived(t); r; r = delays_[i].arrived(t)) {
+        perception.update(sensor_.fan(), *r, s.perception);
+        ++sensed_[i].readings;
+        delays_[i].pop();
+      }
+    }
+    perception.estimates_at(t, u.position, estimates_[i]);
   });
+}
+
+PerceptionTotals Simulation::perception_totals() const {
+  PerceptionTotals total;
+  for (std::size_t i = 0; i < uavs_.size(); ++i) {
+    total.readings += sensed_[i].readings;
+    total.returns += sensed_[i].returns;
+    total.dropped_returns += sensed_[i].dropped_returns;
+    total.tracks_confirmed += perception_[i].counts().confirmed;
+    total.tracks_dropped += perception_[i].counts().dropped;
+  }
+  return total;
 }
 
 void Simulation::communicate() {

@@ -1,50 +1,53 @@
 #pragma once
-// Turns one UAV's ray readings into obstacle estimates (docs/MODEL.md §4b):
-// hits grouped by object (perfect association), a circle fitted to the hits
-// in the horizontal plane, and a velocity tracked across readings.
+// One UAV's perception (docs/MODEL.md, Sensing): from the ranges of a scan
+// alone, segmentation into clusters, a circle per cluster, and tracks with
+// ids of perception's own making. No object identity reaches it.
 
 #include <span>
 #include <vector>
 
 #include "starling/sensing/obstacle_estimate.hpp"
 #include "starling/sensing/range_sensor.hpp"
+#include "starling/sensing/segmentation.hpp"
+#include "starling/sensing/tracker.hpp"
 
 namespace starling {
 
-/// Circle estimate from horizontal hit points seen from `viewpoint`:
-/// algebraic (Kasa) least-squares fit with three or more well-spread hits,
-/// otherwise the angular-extent formula. `ray_spacing` is the azimuth step (rad).
-struct CircleEstimate {
-  Vec2 center = Vec2::Zero();
-  double radius = 0.0;
-  bool fitted = false;  ///< from the circle fit, not the angular-extent fallback
+/// Per-thread work space of Perception::update (no allocation per step once warm).
+struct PerceptionScratch {
+  std::vector<Vec3> points;
+  std::vector<int> labels;
+  std::vector<ClusterMeasurement> clusters;
+  std::vector<double> best_tilt;
+  std::vector<std::size_t> offsets, fill;  ///< cluster c's points: [offsets[c], offsets[c + 1])
+  std::vector<Vec2> cluster_points;
+  std::vector<int> merged_into;
+  std::vector<Vec2> merged_points;
 };
-CircleEstimate estimate_circle(std::span<const Vec2> points, const Vec2& viewpoint, double ray_spacing);
 
-/// Per-UAV tracker state. Each UAV owns one; updating it touches nothing else.
 class Perception {
  public:
-  explicit Perception(const SensorConfig& config) : config_(config) {}
+  explicit Perception(const SensorConfig& config);
 
-  /// Takes a new reading at time t from `position`; replaces the held estimates.
-  void update_from_rays(double t, const Vec3& position, std::span<const RayReading> rays);
+  /// Takes a reading of the ray fan `fan` (the range sensor's).
+  void update(const RayFan& fan, const SensorReading& reading, PerceptionScratch& scratch);
   /// Takes a reading in estimate form (the oracle sensor); velocity is given, not tracked.
-  void update_from_truth(double t, std::vector<ObstacleEstimate> estimates);
+  void update_from_truth(double t, std::span<const ObstacleEstimate> estimates);
 
-  /// The held estimates, propagated to time t and re-referenced to `position`
-  /// (centre moved by its velocity since the reading; distance and bearing recomputed).
+  /// The reported estimates, propagated to time t and re-referenced to
+  /// `position` (centre moved by its velocity; distance and bearing recomputed).
   void estimates_at(double t, const Vec3& position, std::vector<ObstacleEstimate>& out) const;
 
+  const TrackerCounts& counts() const { return tracker_.counts(); }
+
  private:
-  struct Track {
-    ObstacleEstimate estimate;
-    double time = 0.0;  ///< of the reading the estimate came from
-    int fits = 0;       ///< readings whose centre came from the circle fit
-    Vec2 fit_center = Vec2::Zero();  ///< centre of the latest fitted reading
-    double fit_time = 0.0;           ///< and its time
-  };
   SensorConfig config_;
-  std::vector<Track> tracks_;  // sorted by track id
+  SegmentationParams segmentation_;
+  double fit_tolerance_;
+  Tracker tracker_;
+  bool oracle_ = false;
+  double truth_time_ = 0.0;
+  std::vector<ObstacleEstimate> truth_;
 };
 
 }  // namespace starling

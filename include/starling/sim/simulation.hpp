@@ -20,11 +20,21 @@
 #include "starling/scenario/scenario.hpp"
 #include "starling/sensing/perception.hpp"
 #include "starling/sensing/range_sensor.hpp"
+#include "starling/sensing/reading_delay.hpp"
 #include "starling/sim/neighbour_grid.hpp"
 #include "starling/vehicle/fixed_wing.hpp"
 #include "starling/world/collision_world.hpp"
 
 namespace starling {
+
+/// Totals of the range sensors and trackers over the run (summary.json, "perception").
+struct PerceptionTotals {
+  std::int64_t readings = 0;          ///< scans delivered to perception
+  std::int64_t returns = 0;           ///< rays that returned a range
+  std::int64_t dropped_returns = 0;   ///< rays that struck a surface but were lost to dropout
+  std::int64_t tracks_confirmed = 0;  ///< tracks reported after M of N
+  std::int64_t tracks_dropped = 0;    ///< reported tracks deleted (K misses, out of range or memory)
+};
 
 /// Counts of limit activations over the run (diagnostics in summary.json).
 struct LimitCounts {
@@ -56,10 +66,13 @@ class Simulation {
   /// Per UAV: 1 if Bullet found its body touching an obstacle's safety zone now.
   std::span<const std::uint8_t> in_zone() const { return contacts_.in_zone; }
   const LimitCounts& limit_counts() const { return limits_; }
+  /// Summed over UAVs in id order.
+  PerceptionTotals perception_totals() const;
 
-  /// Keeps the full ray fan of one UAV after each reading (for the renderer's overlay).
+  /// Keeps the last scan of one UAV (for the renderer's overlay).
   void watch_rays(int uav) { watched_uav_ = uav; }
-  std::span<const RayReading> watched_rays() const { return watched_rays_; }
+  const SensorReading& watched_reading() const { return watched_reading_; }
+  const RayFan& ray_fan() const { return sensor_.fan(); }
   /// The obstacle estimates UAV i decided with at the last step.
   std::span<const ObstacleEstimate> estimates(int uav) const;
 
@@ -78,6 +91,8 @@ class Simulation {
   CollisionWorld world_;
   RangeSensor sensor_;
   std::vector<Perception> perception_;
+  std::vector<ReadingDelay> delays_;   ///< per UAV, only with sensor latency
+  std::vector<PerceptionTotals> sensed_;  ///< per UAV: readings, returns, dropped (tracker counts live in perception_)
   std::unique_ptr<Controller> controller_;
   NeighbourGrid grid_;
 
@@ -99,7 +114,7 @@ class Simulation {
   std::vector<double> obstacle_clearance_;
   LimitCounts limits_;
   int watched_uav_ = -1;
-  std::vector<RayReading> watched_rays_;
+  SensorReading watched_reading_;
 
   struct Parallel;
   std::unique_ptr<Parallel> parallel_;

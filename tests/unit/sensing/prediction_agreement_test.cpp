@@ -27,12 +27,15 @@ struct Agreement {
 Agreement sweep(double radius, double surface_lo, double surface_hi) {
   const std::vector<ObstacleSpec> obstacles{test::tall_cylinder(0, 0, radius)};
   SensorConfig cfg;  // the paper fan: 36 x 5 over +-30 deg, 15 m
+  cfg.confirm_hits = 1;  // the decision from one reading, as the oracle's
+  cfg.confirm_window = 1;
   CollisionWorld world(obstacles, 1, 0.5, 0.0);
   RangeSensor sensor(cfg);
   PredictionSettings settings;  // calibrated: G2, relative velocity, escape
   settings.sensor_range = cfg.range;
   std::vector<int> scratch;
-  std::vector<RayReading> rays;
+  SensorReading reading;
+  PerceptionScratch perception_scratch;
   std::vector<ObstacleEstimate> seen, truth;
   Agreement a;
   const int bearings = 12, headings = 36, distances = 10;
@@ -45,8 +48,8 @@ Agreement sweep(double radius, double surface_lo, double surface_hi) {
       for (int h = 0; h < headings; ++h) {
         const double psi = 2 * kPi * (h + 0.5) / headings;
         Perception perception(cfg);
-        sensor.scan(world, p, psi, scratch, rays);
-        perception.update_from_rays(0.0, p, rays);
+        sensor.scan(world, p, psi, 0.0, {}, scratch, reading);
+        perception.update(sensor.fan(), reading, perception_scratch);
         perception.estimates_at(0.0, p, seen);
         oracle_estimates(obstacles, 0.0, p, cfg.range, truth);
         EXPECT_EQ(truth.size(), 1u);

@@ -1,0 +1,27 @@
+#pragma once
+// A circle from one cluster's horizontal hit points (docs/MODEL.md, Sensing):
+// the shape every obstacle estimate has.
+
+#include <span>
+
+#include "starling/common/math.hpp"
+
+namespace starling {
+
+struct CircleEstimate {
+  Vec2 center = Vec2::Zero();
+  double radius = 0.0;
+  bool fitted = false;  ///< from the circle fit, not an angular-extent formula
+};
+
+/// Algebraic (Kasa) least-squares fit with three or more hits, accepted when
+/// the hits lie on the circle within `fit_tolerance` (m) and the fit is well
+/// conditioned. Otherwise an angular-extent circle seen from `viewpoint`:
+/// with one or two hits, centred on the middle of their bearings (a round
+/// obstacle seen from afar); with more (a shape that is not round: a wall, a
+/// corner, two obstacles merged), anchored at the nearest hit and wide
+/// enough to span every hit's bearing. `ray_spacing` is the azimuth step (rad).
+CircleEstimate estimate_circle(std::span<const Vec2> points, const Vec2& viewpoint, double ray_spacing,
+                               double fit_tolerance);
+
+}  // namespace starling

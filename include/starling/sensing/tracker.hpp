@@ -1,0 +1,107 @@
+#pragma once
+// Multi-obstacle tracker of one UAV (docs/MODEL.md, Sensing): clusters of a
+// scan, as circles, are associated with tracks by gated nearest neighbour on
+// the tracks' predicted centres; a track is reported after hits in M of the
+// last N readings and dropped after K misses while in view. Centre and
+// velocity come from a constant-velocity Kalman filter fed by fitted circles
+// only; track ids are perception's own.
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "starling/sensing/circle_estimate.hpp"
+#include "starling/sensing/obstacle_estimate.hpp"
+#include "starling/sensing/sensor_config.hpp"
+
+namespace starling {
+
+/// One cluster of a scan, as the tracker receives it.
+struct ClusterMeasurement {
+  CircleEstimate circle;
+  int hits = 0;
+};
+
+/// Running totals of one tracker, for the run summary.
+struct TrackerCounts {
+  std::int64_t confirmed = 0;  ///< tracks that reached M of N
+  std::int64_t dropped = 0;    ///< reported tracks that were deleted
+};
+
+/// Where a reading was taken from and what it could see.
+struct SensorView {
+  double time = 0.0;           ///< s
+  Vec2 origin = Vec2::Zero();  ///< m, horizontal position of the sensor
+  double heading = 0.0;        ///< rad
+  double range = 0.0;          ///< m
+  double half_fov = kPi;       ///< rad; pi = all round
+  /// Some part of the circle lies within range and the field of view: a
+  /// track there should have been seen, so not seeing it is a miss.
+  bool sees(const Vec2& center, double radius) const;
+  /// The circle's nearest point lies within range.
+  bool reaches(const Vec2& center, double radius) const;
+};
+
+struct TrackerParams {
+  int confirm_hits = 2, confirm_window = 3, delete_misses = 3;
+  double accel_noise = 3.0;   ///< m/s^2
+  double fit_sigma = 0.05;    ///< m, standard deviation of a fitted centre
+  double memory = 2.0;        ///< s
+  static TrackerParams from(const SensorConfig& c);
+};
+
+class Tracker {
+ public:
+  explicit Tracker(const TrackerParams& params) : params_(params) {}
+
+  /// Predicts every track to the reading's time, associates the clusters,
+  /// updates, confirms, drops and creates tracks.
+  void update(const SensorView& view, std::span<const ClusterMeasurement> clusters);
+
+  /// Reported (confirmed) tracks, propagated to time t; distance and bearing
+  /// are left to the caller.
+  void reported_at(double t, std::vector<ObstacleEstimate>& out) const;
+
+  const TrackerCounts& counts() const { return counts_; }
+  std::size_t track_count() const { return tracks_.size(); }
+
+ private:
+  struct Track {
+    int id = 0;
+    double time = 0.0;              ///< s, of the reading the track was last brought to
+    Eigen::Vector4d x = Eigen::Vector4d::Zero();  ///< Kalman state: centre x, y; velocity x, y
+    Eigen::Matrix4d P = Eigen::Matrix4d::Zero();
+    bool filtered = false;          ///< the filter has been started by a fitted circle
+    bool shape_from_fit = false;    ///< the reported circle is the filter's (else the last extent circle)
+    Vec2 center = Vec2::Zero();     ///< reported centre at `time`
+    double radius = 0.0;            ///< reported radius
+    double fitted_radius = 0.0;     ///< mean radius of the fitted circles
+    int fits = 0;
+    int hits = 0;                   ///< hits of the last associated cluster
+    std::uint32_t history = 0;      ///< bit k: associated k readings ago
+    int readings = 0;               ///< readings since the track was created
+    int misses = 0;                 ///< consecutive misses in view
+    bool confirmed = false;
+    double last_seen = 0.0;
+    Vec2 velocity() const { return filtered ? Vec2(x.tail<2>()) : Vec2::Zero(); }
+  };
+
+  void predict(Track& track, double t) const;
+  void absorb(Track& track, const ClusterMeasurement& m, double t) const;
+  bool expired(const Track& track, const SensorView& view) const;
+
+  TrackerParams params_;
+  std::vector<Track> tracks_;  ///< ascending id
+  int next_id_ = 0;
+  TrackerCounts counts_;
+  // Scratch of one update (kept to avoid allocating in a step).
+  struct Pair {
+    double cost;
+    int track, cluster;
+  };
+  std::vector<Pair> pairs_;
+  std::vector<int> assigned_track_, assigned_cluster_;
+};
+
+}  // namespace starling

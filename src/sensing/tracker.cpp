@@ -1,0 +1,190 @@
+#include "starling/sensing/tracker.hpp"
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <bit>
+#include <cmath>
+
+namespace starling {
+
+bool SensorView::reaches(const Vec2& center, double radius) const { return (center - origin).norm() - radius <= range; }
+
+bool SensorView::sees(const Vec2& center, double radius) const {
+  if (!reaches(center, radius)) return false;
+  if (half_fov >= kPi) return true;
+  const Vec2 d = center - origin;
+  const double dist = d.norm();
+  if (dist <= radius) return true;
+  const double off = std::fabs(wrap_angle(std::atan2(d.y(), d.x()) - heading));
+  return off - std::asin(std::min(1.0, radius / dist)) <= half_fov;
+}
+
+TrackerParams TrackerParams::from(const SensorConfig& c) {
+  TrackerParams p;
+  p.confirm_hits = c.confirm_hits;
+  p.confirm_window = c.confirm_window;
+  p.delete_misses = c.delete_misses;
+  p.accel_noise = c.track_accel_noise;
+  // A fitted centre is good to a few centimetres on exact hits and degrades
+  // with range noise; the 5 cm floor also covers the tessellation.
+  p.fit_sigma = 0.05 + c.range_noise + c.mesh_tolerance;
+  p.memory = c.track_memory;
+  return p;
+}
+
+namespace {
+
+/// Initial velocity uncertainty of a new filter, m/s: obstacles as fast as a UAV.
+constexpr double kInitialSpeedSigma = 15.0;
+/// Gate slack beyond the circles' radii, m: a track whose velocity is not
+/// known yet still catches an obstacle that moved between readings.
+constexpr double kGateSlack = 1.0;
+
+}  // namespace
+
+void Tracker::predict(Track& track, double t) const {
+  const double dt = t - track.time;
+  if (dt <= 0.0) return;
+  if (track.filtered) {
+    Eigen::Matrix4d F = Eigen::Matrix4d::Identity();
+    F(0, 2) = F(1, 3) = dt;
+    // Continuous white-noise acceleration of spectral density q.
+    const double q = params_.accel_noise * params_.accel_noise;
+    Eigen::Matrix4d Q = Eigen::Matrix4d::Zero();
+    Q(0, 0) = Q(1, 1) = q * dt * dt * dt / 3.0;
+    Q(0, 2) = Q(2, 0) = Q(1, 3) = Q(3, 1) = q * dt * dt / 2.0;
+    Q(2, 2) = Q(3, 3) = q * dt;
+    track.x = F * track.x;
+    track.P = F * track.P * F.transpose() + Q;
+  }
+  track.center += track.velocity() * dt;
+  if (track.shape_from_fit) track.center = track.x.head<2>();
+  track.time = t;
+}
+
+void Tracker::absorb(Track& track, const ClusterMeasurement& m, double t) const {
+  track.hits = m.hits;
+  track.last_seen = t;
+  if (!m.circle.fitted) {
+    // An extent circle is the best description of what was seen, but its
+    // centre moves with the viewpoint: it never feeds the velocity.
+    track.center = m.circle.center;
+    track.radius = m.circle.radius;
+    track.shape_from_fit = false;
+    return;
+  }
+  const double r2 = params_.fit_sigma * params_.fit_sigma;
+  if (!track.filtered) {
+    track.filtered = true;
+    track.x << m.circle.center, 0.0, 0.0;
+    track.P = Eigen::Vector4d(r2, r2, kInitialSpeedSigma * kInitialSpeedSigma, kInitialSpeedSigma * kInitialSpeedSigma)
+                  .asDiagonal();
+  } else {
+    const Eigen::Matrix2d S = track.P.topLeftCorner<2, 2>() + r2 * Eigen::Matrix2d::Identity();
+    const Eigen::Matrix<double, 4, 2> K = track.P.leftCols<2>() * S.inverse();
+    track.x += K * (m.circle.center - track.x.head<2>());
+    track.P -= K * track.P.topRows<2>();
+    track.P = 0.5 * (track.P + track.P.transpose());  // keep it symmetric against round-off
+  }
+  ++track.fits;
+  track.fitted_radius += (m.circle.radius - track.fitted_radius) / std::min(track.fits, 10);
+  track.center = track.x.head<2>();
+  track.radius = track.fitted_radius;
+  track.shape_from_fit = true;
+}
+
+bool Tracker::expired(const Track& track, const SensorView& view) const {
+  if (!view.reaches(track.center, track.radius)) return true;
+  if (view.time - track.last_seen > params_.memory) return true;
+  if (track.confirmed) return track.misses >= params_.delete_misses;
+  // Tentative: dropped once M of N can no longer be reached.
+  const int window = std::min(track.readings, params_.confirm_window);
+  const std::uint32_t mask = window >= 32 ? ~0u : (1u << window) - 1u;
+  const int missed = window - std::popcount(track.history & mask);
+  return missed > params_.confirm_window - params_.confirm_hits;
+}
+
+void Tracker::update(const SensorView& view, std::span<const ClusterMeasurement> clusters) {
+  const double t = view.time;
+  for (Track& track : tracks_) predict(track, t);
+
+  // Gated nearest neighbour: every (track, cluster) pair whose centres are
+  // closer than the larger radius plus slack and three sigma of the
+  // prediction, taken greedily by distance (ties by track, then cluster).
+  pairs_.clear();
+  for (std::size_t k = 0; k < tracks_.size(); ++k) {
+    const Track& track = tracks_[k];
+    const double sigma = track.filtered ? std::sqrt(track.P(0, 0) + track.P(1, 1)) : 0.0;
+    for (std::size_t c = 0; c < clusters.size(); ++c) {
+      const double d = (clusters[c].circle.center - track.center).norm();
+      const double gate = std::max(track.radius, clusters[c].circle.radius) + kGateSlack + 3.0 * sigma;
+      if (d <= gate) pairs_.push_back({d, static_cast<int>(k), static_cast<int>(c)});
+    }
+  }
+  std::sort(pairs_.begin(), pairs_.end(), [](const Pair& a, const Pair& b) {
+    if (a.cost != b.cost) return a.cost < b.cost;
+    return a.track != b.track ? a.track < b.track : a.cluster < b.cluster;
+  });
+  assigned_track_.assign(tracks_.size(), -1);
+  assigned_cluster_.assign(clusters.size(), -1);
+  for (const Pair& p : pairs_) {
+    if (assigned_track_[static_cast<std::size_t>(p.track)] >= 0 || assigned_cluster_[static_cast<std::size_t>(p.cluster)] >= 0)
+      continue;
+    assigned_track_[static_cast<std::size_t>(p.track)] = p.cluster;
+    assigned_cluster_[static_cast<std::size_t>(p.cluster)] = p.track;
+  }
+
+  for (std::size_t k = 0; k < tracks_.size(); ++k) {
+    Track& track = tracks_[k];
+    track.history <<= 1;
+    ++track.readings;
+    const int c = assigned_track_[k];
+    if (c >= 0) {
+      track.history |= 1u;
+      track.misses = 0;
+      absorb(track, clusters[static_cast<std::size_t>(c)], t);
+    } else if (view.sees(track.center, track.radius)) {
+      ++track.misses;
+    }
+  }
+  // Drop, then confirm; ids ascend, so the list stays sorted.
+  std::erase_if(tracks_, [&](const Track& track) {
+    const bool gone = expired(track, view);
+    if (gone && track.confirmed) ++counts_.dropped;
+    return gone;
+  });
+  for (std::size_t c = 0; c < clusters.size(); ++c) {
+    if (assigned_cluster_[c] >= 0) continue;
+    Track track;
+    track.id = next_id_++;
+    track.time = t;
+    track.history = 1u;
+    track.readings = 1;
+    absorb(track, clusters[c], t);
+    tracks_.push_back(track);
+  }
+  for (Track& track : tracks_) {
+    if (track.confirmed) continue;
+    const std::uint32_t mask = params_.confirm_window >= 32 ? ~0u : (1u << params_.confirm_window) - 1u;
+    if (std::popcount(track.history & mask) >= params_.confirm_hits) {
+      track.confirmed = true;
+      ++counts_.confirmed;
+    }
+  }
+}
+
+void Tracker::reported_at(double t, std::vector<ObstacleEstimate>& out) const {
+  out.clear();
+  for (const Track& track : tracks_) {
+    if (!track.confirmed) continue;
+    ObstacleEstimate e;
+    e.track_id = track.id;
+    e.center = track.center + track.velocity() * (t - track.time);
+    e.radius = track.radius;
+    e.velocity = track.velocity();
+    e.hits = track.hits;
+    out.push_back(e);
+  }
+}
+
+}  // namespace starling

@@ -1,0 +1,251 @@
+// Perception from ranges alone: circle estimates, segmentation, and the
+// tracker's association, confirmation, deletion and velocity.
+
+#include "starling/sensing/perception.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "support/sensing_rig.hpp"
+#include "support/test_support.hpp"
+
+namespace starling {
+namespace {
+
+ObstacleSpec moving_cylinder(double x, double y, double r, double vx, double vy) {
+  ObstacleSpec o = test::tall_cylinder(x, y, r);
+  o.motion.type = MotionType::constant_velocity;
+  o.motion.velocity = {vx, vy, 0};
+  return o;
+}
+
+/// m, from p to the nearest point of an estimate's circle (negative inside).
+double gap_to(const ObstacleEstimate& e) { return e.distance - e.radius; }
+
+TEST(Perception, CircleFitRecoversACylinderFromItsHits) {
+  const Vec2 centre(9, -7);
+  test::SensingRig rig({test::tall_cylinder(centre.x(), centre.y(), 6)}, SensorConfig{});  // the default 36 x 5 fan
+  const Vec3 p(0, 0, 20);
+  rig.sense(p, 0.3, 0.0, 0);
+  const auto& est = rig.sense(p, 0.3, 0.025, 1);  // confirmed on the second reading (M = 2)
+  ASSERT_EQ(est.size(), 1u);
+  EXPECT_GE(est[0].hits, 3);
+  EXPECT_NEAR(est[0].center.x(), centre.x(), 0.03);
+  EXPECT_NEAR(est[0].center.y(), centre.y(), 0.03);
+  EXPECT_NEAR(est[0].radius, 6.0, 0.03);
+  EXPECT_NEAR(est[0].distance, centre.norm(), 0.03);
+  EXPECT_NEAR(est[0].bearing, std::atan2(centre.y(), centre.x()), 1e-3);
+}
+
+TEST(Perception, AngularExtentFormulaWithTwoHits) {
+  // Two hits symmetric about the x-axis on a circle of radius 3 centred at (10, 0).
+  const double r = 3, c = 10, half = 0.05;
+  std::vector<Vec2> pts;
+  for (double a : {-half, half}) {
+    const double d = c * std::cos(a) - std::sqrt(r * r - c * c * std::sin(a) * std::sin(a));
+    pts.emplace_back(d * std::cos(a), d * std::sin(a));
+  }
+  const double spacing = 2 * std::asin(r / c) - 2 * half;  // so that half-extent + spacing/2 = tangent angle
+  const CircleEstimate e = estimate_circle(pts, Vec2::Zero(), spacing, 0.05);
+  EXPECT_FALSE(e.fitted);
+  EXPECT_NEAR(e.center.y(), 0.0, 1e-9);
+  // With the extent equal to the tangent half-angle and rho on the central ray, US = rho / (1 - sin delta).
+  EXPECT_NEAR(e.center.x(), (c - r) / (1 - r / c), 0.2);
+}
+
+TEST(Perception, OneReadingIsNotEnoughToReportATrack) {
+  SensorConfig cfg;
+  cfg.confirm_hits = 2;
+  cfg.confirm_window = 3;
+  test::SensingRig rig({test::tall_cylinder(10, 0, 3)}, cfg);
+  EXPECT_TRUE(rig.sense({0, 0, 0}, 0.0, 0.0, 0).empty());
+  EXPECT_EQ(rig.sense({0, 0, 0}, 0.0, 0.025, 1).size(), 1u);
+  EXPECT_EQ(rig.perception.counts().confirmed, 1);
+}
+
+TEST(Perception, AStaticCylinderIsEstimatedFromFifteenTenAndFiveMetres) {
+  // Bounds (docs/MODEL.md, Sensing): the nearest surface within 0.25 m at
+  // 14.5 m, within 5 cm at 10 and 5 m; the centre within 1 m and 5 cm.
+  struct Case {
+    double surface, gap_tol, centre_tol;
+  };
+  for (const Case& c : {Case{14.5, 0.25, 1.0}, Case{10.0, 0.05, 0.05}, Case{5.0, 0.05, 0.05}}) {
+    const double radius = 4.0;
+    for (double bearing : {0.1, 1.3, 2.9, 4.4}) {
+      test::SensingRig rig({test::tall_cylinder(0, 0, radius)}, SensorConfig{});
+      const Vec3 p((radius + c.surface) * std::cos(bearing), (radius + c.surface) * std::sin(bearing), 20.0);
+      std::vector<ObstacleEstimate> est;
+      for (int k = 0; k < 4; ++k) est = rig.sense(p, bearing + 2.0, 0.025 * k, static_cast<std::uint64_t>(k));
+      ASSERT_EQ(est.size(), 1u) << "surface " << c.surface << " bearing " << bearing;
+      EXPECT_NEAR(gap_to(est[0]), c.surface, c.gap_tol) << "surface " << c.surface << " bearing " << bearing;
+      EXPECT_LT(est[0].center.norm(), c.centre_tol) << "surface " << c.surface << " bearing " << bearing;
+      EXPECT_LT(est[0].velocity.norm(), 0.1);
+    }
+  }
+}
+
+TEST(Perception, VelocityOfAMovingCylinderIsTracked) {
+  test::SensingRig rig({moving_cylinder(12, -2, 4, 0, 5)}, SensorConfig{});
+  const Vec3 p(0, 0, 0);
+  std::vector<ObstacleEstimate> est;
+  for (int k = 0; k < 20; ++k) est = rig.sense(p, 0.0, 0.025 * k, static_cast<std::uint64_t>(k));
+  ASSERT_EQ(est.size(), 1u);
+  EXPECT_NEAR(est[0].velocity.x(), 0.0, 0.2);
+  EXPECT_NEAR(est[0].velocity.y(), 5.0, 0.2);
+  EXPECT_NEAR(est[0].center.y(), -2 + 5 * 0.475, 0.05);
+}
+
+TEST(Perception, AStaticObstacleComingIntoViewDoesNotAppearToMove) {
+  // The UAV closes on a static cylinder from beyond range: the first readings
+  // have one or two hits (angular-extent centres, metres off), later ones are
+  // fitted. Differencing across the two kinds once gave 85 m/s here.
+  test::SensingRig rig({test::tall_cylinder(0, 0, 10)}, SensorConfig{});
+  int fitted_readings = 0;
+  for (int k = 0; k < 60; ++k) {
+    const double t = 0.025 * k;
+    const auto& est = rig.sense(Vec3(-25.5 + 8.0 * t, 3.0 + 6.0 * t, 20), 0.6, t, static_cast<std::uint64_t>(k));
+    if (est.empty()) continue;
+    ASSERT_EQ(est.size(), 1u) << "t = " << t;
+    fitted_readings += est[0].hits >= 3;
+    EXPECT_LT(est[0].velocity.norm(), 0.5) << "t = " << t << ", hits " << est[0].hits;
+  }
+  EXPECT_GT(fitted_readings, 10);
+}
+
+TEST(Perception, TwoCylindersCrossingEachOthersPathKeepTheirTracks) {
+  // Paths cross at (10, 0), 8 m ahead of the UAV, 2 s apart: A heading
+  // north-east, B south-east. Apart, they stay wider than the segmentation gap.
+  const double speed = 5.0, r = 1.0;
+  const Vec2 cross(10, 0), da = Vec2(1, 1).normalized(), db = Vec2(1, -1).normalized();
+  const Vec2 a0 = cross - da * speed * 1.0, b0 = cross - db * speed * 3.0;
+  test::SensingRig rig({moving_cylinder(a0.x(), a0.y(), r, speed * da.x(), speed * da.y()),
+                        moving_cylinder(b0.x(), b0.y(), r, speed * db.x(), speed * db.y())},
+                       SensorConfig{});
+  const Vec3 p(10, -8, 0);
+  auto in_view = [&](const Vec2& c) { return (c - horizontal(p)).norm() - r < 14.0; };
+  int id_a = -1, id_b = -1, checked = 0;
+  for (int k = 0; k <= 160; ++k) {
+    const double t = 0.025 * k;
+    const Vec2 a = a0 + da * speed * t, b = b0 + db * speed * t;
+    const auto& est = rig.sense(p, kPi / 2, t, static_cast<std::uint64_t>(k));
+    if (k < 4 || !in_view(a) || !in_view(b)) continue;
+    ASSERT_EQ(est.size(), 2u) << "t = " << t;
+    // Each estimate is near its own cylinder (one or two hits at 12 m put an
+    // extent centre up to 2 m off), under the same id throughout.
+    const auto& ea = (est[0].center - a).norm() < (est[1].center - a).norm() ? est[0] : est[1];
+    const auto& eb = &ea == &est[0] ? est[1] : est[0];
+    EXPECT_LT((ea.center - a).norm(), 2.5) << "t = " << t;
+    EXPECT_LT((eb.center - b).norm(), 2.5) << "t = " << t;
+    if (id_a < 0) {
+      id_a = ea.track_id;
+      id_b = eb.track_id;
+    }
+    EXPECT_EQ(ea.track_id, id_a) << "t = " << t;
+    EXPECT_EQ(eb.track_id, id_b) << "t = " << t;
+    ++checked;
+  }
+  EXPECT_NE(id_a, id_b);
+  EXPECT_GT(checked, 40);
+}
+
+TEST(Perception, TouchingCylindersMergeIntoOneConservativeEstimate) {
+  // Documented (docs/MODEL.md, Sensing): closer than the segmentation gap,
+  // two obstacles are one cluster; its circle is anchored at the nearest hit
+  // and spans both, so the controllers see one larger obstacle.
+  const double r = 3.0;
+  // They touch at a bearing between two rays, so no ray slips between them.
+  test::SensingRig rig({test::tall_cylinder(10, -2.5, r), test::tall_cylinder(10, 3.55, r)}, SensorConfig{});
+  const Vec3 p(0, 0, 0);
+  rig.sense(p, 0.0, 0.0, 0);
+  const auto& est = rig.sense(p, 0.0, 0.025, 1);
+  ASSERT_EQ(est.size(), 1u);
+  const double true_gap = std::hypot(10.0, 2.5) - r;
+  EXPECT_LE(gap_to(est[0]), true_gap + 0.25);  // the nearest hit, a ray's width from the nearest point
+  EXPECT_GT(gap_to(est[0]), true_gap - 1.0);
+  // Its angular extent covers both cylinders' centres.
+  const double half = std::asin(std::min(1.0, est[0].radius / est[0].distance));
+  for (double y : {-2.5, 3.55}) EXPECT_LE(std::fabs(wrap_angle(std::atan2(y, 10.0) - est[0].bearing)), half);
+}
+
+TEST(Perception, CylindersApartBeyondTheGapAreTwoTracks) {
+  test::SensingRig rig({test::tall_cylinder(10, -5, 2), test::tall_cylinder(10, 5, 2)}, SensorConfig{});
+  rig.sense({0, 0, 0}, 0.0, 0.0, 0);
+  EXPECT_EQ(rig.sense({0, 0, 0}, 0.0, 0.025, 1).size(), 2u);
+}
+
+TEST(Perception, ALongWallGivesItsNearestPointAndStaysStill) {
+  // A box wall 200 m long, 6 m to the side of a UAV flying along it: the hits
+  // are collinear, so no circle fits; the extent circle anchored at the
+  // nearest hit gives the wall's distance and does not move.
+  ObstacleSpec wall;
+  wall.shape = ShapeType::box;
+  wall.center = {0, 7, 0};
+  wall.size = {200, 2, 400};
+  test::SensingRig rig({wall}, SensorConfig{});
+  for (int k = 0; k < 40; ++k) {
+    const double t = 0.025 * k;
+    const Vec3 p(-20 + 10 * t, 0, 20);
+    const auto& est = rig.sense(p, 0.0, t, static_cast<std::uint64_t>(k));
+    if (k < 1) continue;
+    ASSERT_EQ(est.size(), 1u) << "t = " << t;
+    EXPECT_NEAR(gap_to(est[0]), 6.0, 0.05) << "t = " << t;
+    EXPECT_NEAR(est[0].bearing, kPi / 2, 0.05) << "t = " << t;
+    EXPECT_EQ(est[0].velocity.norm(), 0.0) << "t = " << t;
+  }
+}
+
+TEST(Perception, AReportedTrackIsDroppedAfterKMissesInView) {
+  SensorConfig cfg;
+  cfg.delete_misses = 4;
+  test::SensingRig rig({test::tall_cylinder(10, 0, 3)}, cfg);
+  const Vec3 p(0, 0, 0);
+  rig.sense(p, 0.0, 0.0, 0);
+  ASSERT_EQ(rig.sense(p, 0.0, 0.025, 1).size(), 1u);
+  // Readings with no return at all: the cylinder, still in view, is missed.
+  SensorReading empty = rig.reading;
+  std::fill(empty.ranges.begin(), empty.ranges.end(), kNoReturn);
+  std::vector<ObstacleEstimate> est;
+  for (int miss = 1; miss <= 4; ++miss) {
+    empty.time = 0.025 * (1 + miss);
+    rig.perception.update(rig.sensor.fan(), empty, rig.scratch);
+    rig.perception.estimates_at(empty.time, p, est);
+    EXPECT_EQ(est.size(), miss < 4 ? 1u : 0u) << "after " << miss << " misses";
+  }
+  EXPECT_EQ(rig.perception.counts().dropped, 1);
+}
+
+TEST(Perception, ATrackOutOfTheFieldOfViewIsKeptForItsMemory) {
+  SensorConfig cfg;
+  cfg.fov_deg = 90;
+  cfg.track_memory = 0.5;
+  test::SensingRig rig({test::tall_cylinder(10, 0, 3)}, cfg);
+  const Vec3 p(0, 0, 0);
+  rig.sense(p, 0.0, 0.0, 0);
+  ASSERT_EQ(rig.sense(p, 0.0, 0.025, 1).size(), 1u);
+  // Turned away: the cylinder is behind, out of view, and remembered for 0.5 s.
+  EXPECT_EQ(rig.sense(p, kPi, 0.3, 2).size(), 1u);
+  EXPECT_EQ(rig.sense(p, kPi, 0.5, 3).size(), 1u);
+  EXPECT_EQ(rig.sense(p, kPi, 0.6, 4).size(), 0u);
+}
+
+TEST(Perception, NoObjectIdentityIsNeededToSegment) {
+  // Clusters come from ranges and geometry alone: the same ranges give the
+  // same clusters whatever the world's obstacle order.
+  const std::vector<ObstacleSpec> ab{test::tall_cylinder(8, -6, 2), test::tall_cylinder(9, 6, 3)};
+  const std::vector<ObstacleSpec> ba{ab[1], ab[0]};
+  test::SensingRig one(ab, SensorConfig{}), two(ba, SensorConfig{});
+  for (int k = 0; k < 3; ++k) {
+    const auto& e1 = one.sense({0, 0, 0}, 0.2, 0.025 * k, static_cast<std::uint64_t>(k));
+    const auto& e2 = two.sense({0, 0, 0}, 0.2, 0.025 * k, static_cast<std::uint64_t>(k));
+    ASSERT_EQ(e1.size(), e2.size());
+    for (std::size_t i = 0; i < e1.size(); ++i) {
+      EXPECT_EQ(e1[i].track_id, e2[i].track_id);
+      EXPECT_EQ(e1[i].center, e2[i].center);
+      EXPECT_EQ(e1[i].radius, e2[i].radius);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace starling
