@@ -14,5 +14,16 @@ target_link_libraries(starling_render
   PUBLIC starling_core Threads::Threads
   PRIVATE starling_flags PkgConfig::OSMESA PkgConfig::STB tinyobjloader::tinyobjloader ZLIB::ZLIB)
 target_compile_definitions(starling_render PRIVATE STARLING_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets")
+# three.js for `starling view`, read when the page is written (not needed to build). Debian's
+# libjs-three installs it in /usr/share/javascript/three; without it `view` says how to get it.
+find_path(STARLING_THREE_DIR three.min.js PATHS /usr/share/javascript/three NO_DEFAULT_PATH
+  DOC "Folder of three.min.js and examples/js/controls/OrbitControls.js (Debian: libjs-three)")
+if(NOT STARLING_THREE_DIR)
+  message(STATUS "three.js (libjs-three) not found: `starling view` will report it missing until it is installed")
+  set(STARLING_THREE_DIR_USED /usr/share/javascript/three)
+else()
+  set(STARLING_THREE_DIR_USED ${STARLING_THREE_DIR})
+endif()
+target_compile_definitions(starling_render PRIVATE STARLING_THREE_DIR="${STARLING_THREE_DIR_USED}")
 # stb_image_write's implementation is third-party code compiled in this one file: no warnings for it.
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/src/png_encode.cpp PROPERTIES COMPILE_OPTIONS "-w")

@@ -51,3 +51,19 @@ if(STARLING_MPI)
             ${CMAKE_CURRENT_BINARY_DIR}/sweep_mpi)
   set_tests_properties(sweep_mpi_matches_threads PROPERTIES LABELS mpi TIMEOUT 300)
 endif()
+
+# `starling view` in headless Chromium (label browser): tests/browser/view_page_test.js drives
+# Debian's chromium over the DevTools protocol with Node's built-ins; both come from scripts/setup.
+# The script exits 77 (skipped) only when chromium is not installed.
+if(TARGET starling_render)
+  find_program(STARLING_NODE NAMES node nodejs)
+  if(STARLING_NODE)
+    add_test(NAME view_page
+      COMMAND ${STARLING_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/browser/view_page_test.js $<TARGET_FILE:starling>
+              ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/view_page)
+  else()
+    add_test(NAME view_page COMMAND ${CMAKE_COMMAND} -E echo "SKIP: node not found (scripts/setup installs nodejs)")
+    set_tests_properties(view_page PROPERTIES SKIP_REGULAR_EXPRESSION "SKIP:")
+  endif()
+  set_tests_properties(view_page PROPERTIES LABELS browser SKIP_RETURN_CODE 77 TIMEOUT 180)
+endif()

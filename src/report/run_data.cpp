@@ -9,8 +9,6 @@
 
 namespace starling::report {
 
-namespace {
-
 nlohmann::json read_summary(const std::filesystem::path& file) {
   std::ifstream in(file, std::ios::binary);
   if (!in) throw InputError(file.string() + ": cannot read (is this a run directory written by `starling run`?)");
@@ -39,6 +37,8 @@ nlohmann::json read_summary(const std::filesystem::path& file) {
       "complete", [](const nlohmann::json& v) { return v.is_boolean(); }, "true or false");
   return j;
 }
+
+namespace {
 
 /// Index column -> int, checked against the number of entities.
 int checked_id(double v, std::size_t limit, const std::filesystem::path& file, std::size_t row, const char* what) {

@@ -59,6 +59,10 @@ struct RunData {
   std::string controller_label() const;
 };
 
+/// Reads a run's summary.json and checks the fields every reader relies on.
+/// @throws InputError naming the file and the field that is missing or of the wrong type.
+nlohmann::json read_summary(const std::filesystem::path& file);
+
 /// Reads a run directory written by `starling run` (or `starling compare`).
 /// @throws InputError naming the file (and line, for CSV rows) and what was expected.
 RunData load_run(const std::filesystem::path& dir);
