@@ -49,13 +49,25 @@
     return c;
   }
 
-  // Orbit start: behind the swarm's start and above it, seeing the whole run.
+  // Orbit start, like the PNG renderer's chase camera: behind the swarm's mean
+  // heading, 35 deg above it, far enough to see every UAV and the leader.
   function resetOrbit() {
-    var c = swarmCentre(StarlingData.locate(data, state.t));
-    var span = Math.max(b.hi[0] - b.lo[0], b.hi[1] - b.lo[1], 40);
+    var at = StarlingData.locate(data, state.t), c = swarmCentre(at), st = { p: [0, 0, 0] };
+    var r = 0, hx = 0, hy = 0;
+    for (var i = 0; i < data.n; ++i) {
+      StarlingData.uav(data, at, i, st);
+      r = Math.max(r, Math.hypot(st.p[0] - c[0], st.p[1] - c[1], st.p[2] - c[2]));
+      hx += Math.cos(st.psi); hy += Math.sin(st.psi);
+    }
+    var l = StarlingData.leader(data, at, [0, 0, 0]);
+    r = Math.max(r, Math.hypot(l[0] - c[0], l[1] - c[1], l[2] - c[2]), 4);
+    var dist = Math.max(30, 2.2 * r / Math.tan(persp.fov * Math.PI / 360)), heading = Math.atan2(hy, hx);
+    var el = 35 * Math.PI / 180;
     controls.target.set(c[0], c[1], c[2]);
-    persp.position.set(c[0] - 0.45 * span, c[1] - 0.45 * span, c[2] + 0.5 * span);
+    persp.position.set(c[0] - dist * Math.cos(el) * Math.cos(heading), c[1] - dist * Math.cos(el) * Math.sin(heading),
+                       c[2] + dist * Math.sin(el));
     controls.update();
+    dirty = true;
   }
 
   // The top view: straight down, +x right, +y up, fitting everything the run shows.
@@ -128,7 +140,7 @@
       'speed     ' + s.V.toFixed(2) + ' m/s   climb ' + s.hdot.toFixed(2) + ' m/s\n' +
       'to leader ' + dl.toFixed(1) + ' m\n' +
       'clearance ' + (isFinite(nearest) ? nearest.toFixed(1) + ' m (nearest obstacle surface)' : 'no obstacles') +
-      '\n' + (state.camera === 'follow' ? 'following (camera: orbit to stop)' : 'click it again or pick follow');
+      '\n' + (state.camera === 'follow' ? 'following: drag to orbit, Esc to stop' : 'camera "follow selected" follows it');
   }
 
   function setCamera(mode) {
@@ -158,14 +170,20 @@
                   ['obstacle', StarlingScene.colours.obstacle], ['moving', StarlingScene.colours.threat],
                   ['safety zone', StarlingScene.colours.zone]];
     $('legend').innerHTML = legend.map(function (l) {
-      return '<span class="swatch" style="background:#' + ('00000' + l[1].toString(16)).slice(-6) + '"></span>' + l[0];
+      return '<span class="entry"><span class="swatch" style="background:#' + ('00000' + l[1].toString(16)).slice(-6) +
+             '"></span>' + l[0] + '</span>';
     }).join(' ');
     var rows = [['UAVs', data.n], ['samples shown', data.t.length + ' of ' + data.run.recorded_samples +
                 ' (every ' + data.run.every + ', ' + (data.run.every * data.run.sample_period).toFixed(3) + ' s)']];
-    Object.keys(data.summary).forEach(function (k) {
-      var v = data.summary[k];
-      rows.push([k, typeof v === 'object' ? JSON.stringify(v) : String(v)]);
-    });
+    // summary.json flattened: nested fields as "a.b", numbers to 4 significant digits.
+    (function flatten(obj, prefix) {
+      Object.keys(obj).forEach(function (k) {
+        var v = obj[k];
+        if (v !== null && typeof v === 'object' && !Array.isArray(v)) flatten(v, prefix + k + '.');
+        else rows.push([prefix + k, typeof v === 'number' && !Number.isInteger(v) ? String(+v.toPrecision(4))
+                                                                                : JSON.stringify(v).replace(/^"|"$/g, '')]);
+      });
+    })(data.summary, '');
     var table = $('summary');
     rows.forEach(function (r) {
       var tr = table.insertRow();
@@ -196,6 +214,7 @@
   });
   $('zones').addEventListener('change', function () { scene.setZonesVisible($('zones').checked); dirty = true; });
   $('camera').addEventListener('change', function () { setCamera($('camera').value); });
+  $('fit').addEventListener('click', function () { if (state.camera === 'follow') setCamera('orbit'); resetOrbit(); });
   controls.addEventListener('change', function () { dirty = true; });
   var down = null;
   $('scene').addEventListener('pointerdown', function (e) { down = [e.clientX, e.clientY]; });
@@ -205,6 +224,7 @@
   });
   document.addEventListener('keydown', function (e) {
     if (e.code === 'Space' && e.target.tagName !== 'SELECT') { setPlaying(!state.playing); e.preventDefault(); }
+    if (e.key === 'Escape') { select(-1); if (state.camera === 'follow') setCamera('orbit'); }
   });
   window.addEventListener('resize', resize);
 
@@ -260,5 +280,6 @@
     selected: function () { return state.selected; },
     rendered: function () { return frames > 0 && !dirty; },
     duration: data.duration,
+    internals: { scene: scene, perspective: persp, controls: controls },  // for debugging in the console
   };
 })();

@@ -95,7 +95,7 @@ var StarlingScene = (function () {
     // The drawn zone is where a UAV *centre* counts as unsafe: the shape grown by
     // safety_margin (its safety zone, docs/MODEL.md) plus the body radius.
     var grow = d.run.safety_margin + d.run.body_radius;
-    var zoneMaterial = new THREE.MeshBasicMaterial({ color: C.zone, transparent: true, opacity: 0.22,
+    var zoneMaterial = new THREE.MeshBasicMaterial({ color: C.zone, transparent: true, opacity: 0.16,
                                                      depthWrite: false, side: THREE.DoubleSide });
     this.obstacleMeshes = [];
     this.zoneMeshes = [];
@@ -119,7 +119,10 @@ var StarlingScene = (function () {
     this.uavSpan = geom.boundingBox.max.y - geom.boundingBox.min.y;
     var self = this;
     this.uavMeshes = C.modes.map(function (colour) {
-      var m = new THREE.InstancedMesh(geom, new THREE.MeshLambertMaterial({ color: colour, side: THREE.DoubleSide }), d.n);
+      // A geometry of its own: three r111 keeps the vertex bindings (instance matrices
+      // included) between draws of one geometry with one shader program.
+      var m = new THREE.InstancedMesh(geom.clone(), new THREE.MeshLambertMaterial({ color: colour, side: THREE.DoubleSide }),
+                                      d.n);
       m.frustumCulled = false;  // instances spread far beyond the one mesh's bounds
       m.count = 0;
       self.scene.add(m);
@@ -182,7 +185,11 @@ var StarlingScene = (function () {
       var mesh = this.uavMeshes[st.mode] || this.uavMeshes[0];
       mesh.setMatrixAt(counts[st.mode]++, m4);
     }
-    this.uavMeshes.forEach(function (mesh, k) { mesh.count = counts[k]; mesh.instanceMatrix.needsUpdate = true; });
+    this.uavMeshes.forEach(function (mesh, k) {
+      mesh.count = counts[k];
+      mesh.visible = counts[k] > 0;
+      mesh.instanceMatrix.needsUpdate = true;
+    });
 
     StarlingData.leader(d, at, c);
     this.leader.position.set(c[0], c[1], c[2]);
@@ -201,6 +208,8 @@ var StarlingScene = (function () {
     while (first > 0 && d.t[first - 1] >= t - this.trailSeconds) --first;
     var points = at.k - first + 1;  // samples, then the current position
     var segments = this.trailSeconds > 0 ? d.n * points : 0;
+    if (segments === 0) { this.trails.visible = false; return; }
+    this.trails.visible = true;
     if (segments * 2 > this.trailCapacity) {
       this.trailCapacity = Math.max(segments * 2, 2 * this.trailCapacity);
       this.trailGeometry.setAttribute('position', new THREE.BufferAttribute(new Float32Array(this.trailCapacity * 3), 3));
@@ -209,7 +218,7 @@ var StarlingScene = (function () {
     var pos = this.trailGeometry.attributes.position, col = this.trailGeometry.attributes.color;
     var sky = new THREE.Color(C.sky), mc = C.modes.map(function (x) { return new THREE.Color(x); });
     var n = 0, P = pos.array, K = col.array;
-    for (var i = 0; i < d.n && segments > 0; ++i) {
+    for (var i = 0; i < d.n; ++i) {
       var colour = mc[this.states[i].mode] || mc[0];
       var prev = null, prevW = 0;
       for (var k = first; k <= at.k + 1; ++k) {

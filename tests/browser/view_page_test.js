@@ -12,7 +12,7 @@ const { Browser } = require('./cdp');
 const { decodePng } = require('./png');
 
 const [exe, sourceDir, workDir] = process.argv.slice(2);
-const T = 3.0;  // s, a recorded sample time of tests/data/view/shapes.yaml
+const T = 2.7;  // s, a recorded sample time of tests/data/view/shapes.yaml with UAVs in two patterns
 const failures = [];
 const check = (ok, what) => { console.log(`${ok ? 'ok  ' : 'FAIL'} ${what}`); if (!ok) failures.push(what); };
 
@@ -131,7 +131,8 @@ async function drive(browser, pageUrl, run) {
   // Obstacles: the centre of each top face, in the static or the threat colour.
   const obstacles = rowsAt(path.join(run, 'obstacles.csv'), T);
   const scenario = fs.readFileSync(path.join(run, 'scenario.yaml'), 'utf8');
-  const moving = [false, false, false, true, true];  // tests/data/view/shapes.yaml, in order
+  // tests/data/view/shapes.yaml, in order: moving or not, and the largest horizontal half-extent (m).
+  const moving = [false, false, false, true, true, false], footprint = [6, 7, 7.3, 5, 5.7, 3];
   check(obstacles.length === moving.length && scenario.includes('view_shapes'), `obstacles.csv has the ${moving.length} obstacles at t = ${T}`);
   obstacles.forEach((o, k) => {
     const [px, py] = toPx(+o.x, +o.y), want = (moving[k] ? COLOURS.threat : COLOURS.obstacle).map((v) => v * UP);
@@ -144,17 +145,20 @@ async function drive(browser, pageUrl, run) {
   const leader = rowsAt(path.join(run, 'leader.csv'), T)[0];
   const px = uavs.map((u) => toPx(+u.x, +u.y)), lpx = toPx(+leader.x, +leader.y);
   let drawn = 0, isolated = 0;
+  const patterns = new Set();
   uavs.forEach((u, i) => {
     const crowded = px.some((p, j) => j !== i && Math.hypot(p[0] - px[i][0], p[1] - px[i][1]) < 14) ||
                     Math.hypot(lpx[0] - px[i][0], lpx[1] - px[i][1]) < 14 ||
-                    obstacles.some((o) => Math.hypot(+o.x - +u.x, +o.y - +u.y) < 15);
+                    obstacles.some((o, k) => Math.hypot(+o.x - +u.x, +o.y - +u.y) < footprint[k] + 2);
     if (crowded) return;
     ++isolated;
+    patterns.add(u.mode);
     const ok = anyAround(img, px[i][0], px[i][1], 3, (p) => shadeOf(p, COLOURS[u.mode]));
     drawn += ok;
     if (!ok) console.log(`  UAV ${i} (${u.mode}) not found at pixel (${px[i].map((v) => v.toFixed(0))}): rgb ${img.at(...px[i])}`);
   });
-  check(isolated >= 3 && drawn === isolated, `${drawn} of ${isolated} isolated UAVs drawn in their pattern colour where trajectory.csv puts them`);
+  check(isolated >= 3 && drawn === isolated && patterns.size >= 2,
+        `${drawn} of ${isolated} isolated UAVs (${[...patterns].join(', ')}) drawn in their pattern colour where trajectory.csv puts them`);
   check(anyAround(img, lpx[0], lpx[1], 3, (p) => shadeOf(p, COLOURS.leader)), 'the leader is drawn in gold where leader.csv puts it');
 
   // The safety-zone toggle tints the obstacles' tops.
@@ -167,7 +171,8 @@ async function drive(browser, pageUrl, run) {
   check(after[0] - after[1] > before[0] - before[1] + 10, `the safety zones toggle tints obstacle 0: rgb ${before} -> ${after}`);
 
   // A UAV click selects it (the top camera stays).
-  const pickable = uavs.findIndex((u, i) => !px.some((p, j) => j !== i && Math.hypot(p[0] - px[i][0], p[1] - px[i][1]) < 30));
+  const pickable = uavs.findIndex((u, i) => !px.some((p, j) => j !== i && Math.hypot(p[0] - px[i][0], p[1] - px[i][1]) < 16));
+  check(pickable >= 0, 'a UAV stands apart enough to be clicked');
   if (pickable >= 0) {
     await click(px[pickable][0] + 2, px[pickable][1] + 1);
     await settle();
@@ -200,7 +205,7 @@ async function drive(browser, pageUrl, run) {
   const [mx, my] = toPx(+threat.x, +threat.y);
   check(anyAround(later, mx, my, 2, (p) => shadeOf(p, COLOURS.threat)), `the moving sphere is drawn at its t = ${tNear} position`);
   const [mx0, my0] = toPx(+obstacles[3].x, +obstacles[3].y);
-  check(!shadeOf(later.at(mx0, my0), COLOURS.threat), 'and no longer where it was at t = 3');
+  check(!shadeOf(later.at(mx0, my0), COLOURS.threat), `and no longer where it was at t = ${T}`);
 
   check(errors.length === 0, `no console errors${errors.length ? ': ' + errors.join(' | ') : ''}`);
   const foreign = requests.filter((u) => u.split('?')[0] !== pageUrl && !/^(data|blob|about):/.test(u));

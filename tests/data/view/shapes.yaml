@@ -22,3 +22,4 @@ obstacles:
   - {shape: box, center: [70, 70, 20], size: [12, 8, 40]}
   - {shape: sphere, center: [-40, 40, 20], radius: 5, motion: {type: constant_velocity, velocity: [0, -8, 0]}}
   - {shape: box, center: [40, -30, 10], size: [8, 8, 8], motion: {type: back_and_forth, to: [70, -30, 10], speed: 10}}
+  - {shape: cylinder, center: [36, 32], radius: 3, z: [-10, 60]}   # on the leader's path: some UAVs evade
