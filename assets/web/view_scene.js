@@ -147,6 +147,8 @@ var StarlingScene = (function () {
     var g = new THREE.BufferGeometry();
     this.trailGeometry = g;
     this.trailCapacity = 0;
+    this.sky = new THREE.Color(C.sky);
+    this.modeColours = C.modes.map(function (x) { return new THREE.Color(x); });
     this.trails = new THREE.LineSegments(g, new THREE.LineBasicMaterial({ vertexColors: THREE.VertexColors }));
     this.trails.frustumCulled = false;
     this.scene.add(this.trails);
@@ -216,26 +218,25 @@ var StarlingScene = (function () {
       this.trailGeometry.setAttribute('color', new THREE.BufferAttribute(new Float32Array(this.trailCapacity * 3), 3));
     }
     var pos = this.trailGeometry.attributes.position, col = this.trailGeometry.attributes.color;
-    var sky = new THREE.Color(C.sky), mc = C.modes.map(function (x) { return new THREE.Color(x); });
-    var n = 0, P = pos.array, K = col.array;
+    var n = 0, P = pos.array, K = col.array, X = d.pos, span = this.trailSeconds;
     for (var i = 0; i < d.n; ++i) {
-      var colour = mc[this.states[i].mode] || mc[0];
-      var prev = null, prevW = 0;
-      for (var k = first; k <= at.k + 1; ++k) {
-        var cur = k <= at.k ? d.pos.subarray((k * d.n + i) * 3, (k * d.n + i) * 3 + 3) : this.states[i].p;
-        var w = k <= at.k ? 1 - (t - d.t[k]) / this.trailSeconds : 1;  // 1 = newest, 0 = oldest
-        if (prev) {
-          for (var a = 0; a < 3; ++a) { P[6 * n + a] = prev[a]; P[6 * n + 3 + a] = cur[a]; }
-          shade(K, 6 * n, colour, sky, prevW); shade(K, 6 * n + 3, colour, sky, w);
-          ++n;
-        }
-        prev = cur; prevW = Math.max(0, w);
+      var c = this.modeColours[this.states[i].mode] || this.modeColours[0], cur = this.states[i].p;
+      // Segments k -> k + 1 over the kept samples, the last one ending at the current position.
+      for (var k = first; k <= at.k; ++k) {
+        var o = (k * d.n + i) * 3, last = k === at.k, q = (k + 1) * d.n * 3 + i * 3;
+        P[6 * n] = X[o]; P[6 * n + 1] = X[o + 1]; P[6 * n + 2] = X[o + 2];
+        if (last) { P[6 * n + 3] = cur[0]; P[6 * n + 4] = cur[1]; P[6 * n + 5] = cur[2]; }
+        else { P[6 * n + 3] = X[q]; P[6 * n + 4] = X[q + 1]; P[6 * n + 5] = X[q + 2]; }
+        shade(K, 6 * n, c, this.sky, 1 - (t - d.t[k]) / span);  // 1 = newest, 0 = oldest
+        shade(K, 6 * n + 3, c, this.sky, last ? 1 : 1 - (t - d.t[k + 1]) / span);
+        ++n;
       }
     }
     this.trailGeometry.setDrawRange(0, 2 * n);
     pos.needsUpdate = true; col.needsUpdate = true;
   };
   function shade(K, o, c, sky, w) {
+    w = Math.max(0, Math.min(1, w));
     K[o] = sky.r + (c.r - sky.r) * w; K[o + 1] = sky.g + (c.g - sky.g) * w; K[o + 2] = sky.b + (c.b - sky.b) * w;
   }
 
