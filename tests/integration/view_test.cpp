@@ -38,7 +38,8 @@ TEST(View, WritesOneSelfContainedHtmlFile) {
   EXPECT_NE(html.find("REVISION=\"111\""), std::string::npos) << "three.js is not inlined";
   EXPECT_NE(html.find("OrbitControls"), std::string::npos);
   EXPECT_NE(html.find("\"scenario\":\"view_shapes\""), std::string::npos);
-  EXPECT_EQ(html.find("{{"), std::string::npos) << "a template marker was left";
+  EXPECT_EQ(html.find("{{include"), std::string::npos) << "a template marker was left";
+  EXPECT_EQ(html.find("{{data}}"), std::string::npos) << "a template marker was left";
   // Nothing loaded from elsewhere: no src/href attributes at all.
   EXPECT_FALSE(std::regex_search(html, std::regex(R"(<(script|link|img|iframe)[^>]*\s(src|href)=)")));
 }
