@@ -2,7 +2,7 @@
 // a file:// URL in headless Chromium. Checks: no console error, no network
 // request; in the top view at a chosen time obstacles, UAVs and the leader are
 // drawn where the run's CSV files put them; the zones toggle, the scrubber, a
-// plot click and a UAV click change what they should.
+// plot click and a UAV click change what they should; follow mode tracks a UAV.
 // Usage: node view_page_test.js STARLING_EXE SOURCE_DIR WORK_DIR. Exit 77 = skipped (no chromium).
 'use strict';
 const fs = require('fs');
@@ -206,6 +206,18 @@ async function drive(browser, pageUrl, run) {
   check(anyAround(later, mx, my, 2, (p) => shadeOf(p, COLOURS.threat)), `the moving sphere is drawn at its t = ${tNear} position`);
   const [mx0, my0] = toPx(+obstacles[3].x, +obstacles[3].y);
   check(!shadeOf(later.at(mx0, my0), COLOURS.threat), `and no longer where it was at t = ${T}`);
+
+  // Following a UAV: the orbit camera's target stays on it as time moves.
+  await send('Page.navigate', { url: `${pageUrl}?t=1&camera=follow&uav=2` });
+  await settle();
+  await evaluate('starlingView.seek(5)');
+  await settle();
+  const gap = await evaluate(`(() => { const i = starlingView.internals, p = i.scene.states[2].p;
+    return Math.hypot(i.controls.target.x - p[0], i.controls.target.y - p[1], i.controls.target.z - p[2]); })()`);
+  const uav2 = rowsAt(path.join(run, 'trajectory.csv'), 5).find((u) => u.id === '2');
+  const at5 = await evaluate('starlingView.internals.scene.states[2].p');
+  check(gap < 1e-3 && Math.hypot(at5[0] - uav2.x, at5[1] - uav2.y, at5[2] - uav2.h) < 0.05,
+        `follow mode keeps the camera on UAV 2 at t = 5 (target ${gap.toFixed(4)} m off it)`);
 
   check(errors.length === 0, `no console errors${errors.length ? ': ' + errors.join(' | ') : ''}`);
   const foreign = requests.filter((u) => u.split('?')[0] !== pageUrl && !/^(data|blob|about):/.test(u));
