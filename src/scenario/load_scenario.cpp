@@ -271,11 +271,26 @@ ControllerConfig read_controller(YamlMap& m) {
   return c;
 }
 
+/// The node of section.key, or of section.other_key, or of the section, or the root: where a
+/// cross-field error is best reported.
+YAML::Node key_node(const YAML::Node& root, const char* section, const char* key, const char* other_key) {
+  const YAML::Node sec = root[section];
+  if (!sec.IsMap()) return root;
+  if (sec[key]) return sec[key];
+  if (sec[other_key]) return sec[other_key];
+  return sec;
+}
+
 void validate_cross_fields(const Scenario& s, YamlMap& root) {
   const VehicleParams& v = s.vehicle;
   if (v.v_min > v.v_max)
     root.fail_at(root.node()["vehicle"].IsMap() ? root.node()["vehicle"]["v_min"] : root.node(), "vehicle.v_min", "expected v_min <= v_max, got v_min = " +
                  format_double(v.v_min) + " > v_max = " + format_double(v.v_max));
+  const SensorConfig& sensor = s.sensor;
+  if (sensor.confirm_hits > sensor.confirm_window)
+    root.fail_at(key_node(root.node(), "sensor", "confirm_hits", "confirm_window"), "sensor.confirm_hits",
+                 "expected confirm_hits <= confirm_window (M of N), got " + std::to_string(sensor.confirm_hits) + " > " +
+                     std::to_string(sensor.confirm_window));
   // Explicit Euler of the autopilot lags is stable for dt < 2 tau; we ask for a
   // margin of 4x so that the discrete response stays close to the continuous one.
   const double tau_min = std::min({v.tau_v, v.tau_psi, v.tau_hdot, std::sqrt(v.tau_h)});

@@ -56,5 +56,22 @@ TEST(Determinism, EveryShippedScenarioIsIndependentOfTheThreadCount) {
   }
 }
 
+const std::vector<std::string> kImperfections = {"sensor.range_noise=0.05", "sensor.dropout=0.1",
+                                                  "sensor.latency=0.1", "sensor.fov_deg=180"};
+
+TEST(Determinism, SensorImperfectionsAreIndependentOfTheThreadCount) {
+  std::vector<std::string> all = {"duration=10", "swarm.count=24"};
+  all.insert(all.end(), kImperfections.begin(), kImperfections.end());
+  const Scenario s = test::shipped_scenario("obstacle_dense", all);
+  EXPECT_EQ(state_hash(s, 1), state_hash(s, 2));
+}
+
+TEST(Determinism, EachSensorImperfectionAloneChangesARun) {
+  // 10 s reaches the first cylinders of obstacle_dense.
+  const std::uint64_t ideal = state_hash(test::shipped_scenario("obstacle_dense", {"duration=10", "swarm.count=24"}), 1);
+  for (const std::string& key : kImperfections)
+    EXPECT_NE(state_hash(test::shipped_scenario("obstacle_dense", {"duration=10", "swarm.count=24", key}), 1), ideal) << key;
+}
+
 }  // namespace
 }  // namespace starling

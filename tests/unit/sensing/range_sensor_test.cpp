@@ -119,3 +119,112 @@ TEST_P(RayTargets, ElevatedRaysHitSpheresAndBoxesWhereGeometrySays) {
 
 }  // namespace
 }  // namespace starling
+
+namespace starling {
+namespace {
+
+/// A wall 8 m ahead facing the UAV, wide enough for every ray of a 1-degree,
+/// one-ring fan within +-60 degrees.
+CollisionWorld facing_wall(double tolerance = kDefaultRayMeshTolerance) {
+  ObstacleSpec wall;
+  wall.shape = ShapeType::box;
+  wall.center = {9, 0, 0};
+  wall.size = {2, 40, 40};
+  return CollisionWorld({wall}, 1, 0.5, 0.0, tolerance);
+}
+
+SensorConfig fine_ring() {
+  SensorConfig cfg;
+  cfg.azimuth_rays = 360;
+  cfg.elevation_rays = 1;
+  return cfg;
+}
+
+TEST(SensorImperfections, RangeNoiseHasTheConfiguredStandardDeviation) {
+  SensorConfig cfg = fine_ring();
+  const RangeSensor exact(cfg);
+  cfg.range_noise = 0.1;
+  const RangeSensor noisy(cfg);
+  CollisionWorld world = facing_wall();
+  const Vec3 p = Vec3::Zero();
+  world.sync(0.0, std::vector<Vec3>{p});
+  std::vector<int> scratch;
+  SensorReading truth, reading;
+  exact.scan(world, p, 0.0, 0.0, {}, scratch, truth);
+  double sum = 0, sum2 = 0;
+  std::int64_t n = 0;
+  for (std::uint64_t step = 0; n < 100000; ++step) {
+    noisy.scan(world, p, 0.0, 0.0, {7, 0, step}, scratch, reading);
+    for (std::size_t r = 0; r < truth.ranges.size(); ++r) {
+      if (!std::isfinite(truth.ranges[r]) || truth.ranges[r] > 12.0) continue;  // well inside the range: no clipping
+      const double e = reading.ranges[r] - truth.ranges[r];
+      sum += e;
+      sum2 += e * e;
+      ++n;
+    }
+  }
+  const double mean = sum / n, sd = std::sqrt(sum2 / n - mean * mean);
+  EXPECT_NEAR(sd, 0.1, 0.005);  // within 5 % of the setting
+  EXPECT_NEAR(mean, 0.0, 4 * 0.1 / std::sqrt(static_cast<double>(n)));
+}
+
+TEST(SensorImperfections, DropoutFractionFallsInItsBinomialInterval) {
+  SensorConfig cfg = fine_ring();
+  cfg.dropout = 0.3;
+  const RangeSensor sensor(cfg);
+  CollisionWorld world = facing_wall();
+  const Vec3 p = Vec3::Zero();
+  world.sync(0.0, std::vector<Vec3>{p});
+  std::vector<int> scratch;
+  SensorReading reading;
+  std::int64_t returns = 0, dropped = 0;
+  for (std::uint64_t step = 0; returns + dropped < 100000; ++step) {
+    const ScanCounts c = sensor.scan(world, p, 0.0, 0.0, {7, 3, step}, scratch, reading);
+    returns += c.returns;
+    dropped += c.dropped;
+    std::int64_t finite = 0;
+    for (double r : reading.ranges) finite += std::isfinite(r);
+    ASSERT_EQ(finite, c.returns);
+  }
+  const double n = static_cast<double>(returns + dropped), f = dropped / n;
+  // 99.99 % two-sided binomial (normal approximation) interval.
+  EXPECT_NEAR(f, 0.3, 3.9 * std::sqrt(0.3 * 0.7 / n));
+}
+
+TEST(SensorImperfections, DrawsDependOnSeedUavAndStepOnly) {
+  SensorConfig cfg = fine_ring();
+  cfg.range_noise = 0.05;
+  cfg.dropout = 0.2;
+  const RangeSensor sensor(cfg);
+  CollisionWorld world = facing_wall();
+  const Vec3 p = Vec3::Zero();
+  world.sync(0.0, std::vector<Vec3>{p});
+  std::vector<int> scratch;
+  SensorReading a, b, c;
+  sensor.scan(world, p, 0.0, 0.0, {5, 2, 40}, scratch, a);
+  sensor.scan(world, p, 0.0, 0.0, {5, 3, 40}, scratch, c);  // another UAV, same step
+  sensor.scan(world, p, 0.0, 0.0, {5, 2, 40}, scratch, b);  // the first key again, after other draws
+  EXPECT_EQ(a.ranges, b.ranges);
+  EXPECT_NE(a.ranges, c.ranges);
+}
+
+TEST(SensorImperfections, FieldOfViewKeepsTheColumnsWithinHalfOfItOfTheHeading) {
+  SensorConfig cfg;
+  cfg.fov_deg = 90;
+  const RayFan fan(cfg);
+  EXPECT_EQ(fan.columns(), 9);  // -40 ... +40 deg at 10 deg: the resolution is unchanged
+  EXPECT_FALSE(fan.wraps());
+  for (const auto& r : fan.rays()) EXPECT_LE(std::fabs(r.azimuth), 45.0 * kPi / 180.0 + 1e-12);
+  // An obstacle behind the UAV returns nothing; ahead, it does.
+  CollisionWorld world({test::tall_cylinder(-8, 0, 2)}, 1, 0.5, 0.0);
+  const Vec3 p = Vec3::Zero();
+  world.sync(0.0, std::vector<Vec3>{p});
+  const RangeSensor sensor(cfg);
+  std::vector<int> scratch;
+  SensorReading reading;
+  EXPECT_EQ(sensor.scan(world, p, 0.0, 0.0, {}, scratch, reading).returns, 0);
+  EXPECT_GT(sensor.scan(world, p, kPi, 0.0, {}, scratch, reading).returns, 0);
+}
+
+}  // namespace
+}  // namespace starling

@@ -1,0 +1,6 @@
+name: bad
+duration: 2.0
+leader: {start: [0, 0, 0], velocity: [6, 6, 4]}
+sensor:
+  confirm_window: 2
+  confirm_hits: 3
