@@ -11,10 +11,12 @@ bool SensorView::reaches(const Vec2& center, double radius) const { return (cent
 
 bool SensorView::sees(const Vec2& center, double radius) const {
   if (!reaches(center, radius)) return false;
-  if (half_fov >= kPi) return true;
   const Vec2 d = center - origin;
   const double dist = d.norm();
-  if (dist <= radius) return true;
+  // From inside an obstacle rays see none of it (they leave through back
+  // faces): not seeing it there is no evidence that it has gone.
+  if (dist <= radius) return false;
+  if (half_fov >= kPi) return true;
   const double off = std::fabs(wrap_angle(std::atan2(d.y(), d.x()) - heading));
   return off - std::asin(std::min(1.0, radius / dist)) <= half_fov;
 }

@@ -96,6 +96,25 @@ TEST(Perception, VelocityOfAMovingCylinderIsTracked) {
   EXPECT_NEAR(est[0].center.y(), -2 + 5 * 0.475, 0.05);
 }
 
+TEST(Perception, AnObstacleThatReversesIsTrackedAgainWithinHalfASecond) {
+  // back_and_forth at 15 m/s: the velocity flips from +15 to -15 m/s at 1 s.
+  ObstacleSpec o = test::tall_cylinder(12, -7.5, 4);
+  o.motion.type = MotionType::back_and_forth;
+  o.motion.to = {12, 7.5, 175};
+  o.motion.speed = 15;
+  test::SensingRig rig({o}, SensorConfig{});
+  const Vec3 p(0, 0, 0);
+  for (int k = 0; k < 80; ++k) {  // readings every 25 ms; the reversal at reading 40
+    const double t = 0.025 * k;
+    const auto& est = rig.sense(p, 0.0, t, static_cast<std::uint64_t>(k));
+    if (k < 20 || (k >= 40 && k < 60)) continue;
+    ASSERT_EQ(est.size(), 1u) << "t = " << t;
+    const double truth = k < 40 ? 15.0 : -15.0;
+    EXPECT_NEAR(est[0].velocity.y(), truth, 1.0) << "t = " << t;
+    EXPECT_NEAR(est[0].velocity.x(), 0.0, 1.0) << "t = " << t;
+  }
+}
+
 TEST(Perception, AStaticObstacleComingIntoViewDoesNotAppearToMove) {
   // The UAV closes on a static cylinder from beyond range: the first readings
   // have one or two hits (angular-extent centres, metres off), later ones are
@@ -213,6 +232,14 @@ TEST(Perception, AReportedTrackIsDroppedAfterKMissesInView) {
     EXPECT_EQ(est.size(), miss < 4 ? 1u : 0u) << "after " << miss << " misses";
   }
   EXPECT_EQ(rig.perception.counts().dropped, 1);
+}
+
+TEST(Perception, ATrackIsNotMissedFromInsideItsCircle) {
+  // Rays from inside an obstacle see none of it; the track is kept (for its memory).
+  test::SensingRig rig({test::tall_cylinder(0, 0, 5)}, SensorConfig{});
+  rig.sense({-9, 0, 0}, 0.0, 0.0, 0);
+  ASSERT_EQ(rig.sense({-9, 0, 0}, 0.0, 0.025, 1).size(), 1u);
+  for (int k = 2; k < 10; ++k) EXPECT_EQ(rig.sense({-2, 0, 0}, 0.0, 0.025 * k, static_cast<std::uint64_t>(k)).size(), 1u);
 }
 
 TEST(Perception, ATrackOutOfTheFieldOfViewIsKeptForItsMemory) {
