@@ -17,6 +17,17 @@ Perception::Perception(const SensorConfig& config)
 }
 
 void Perception::update(const RayFan& fan, const SensorReading& reading, PerceptionScratch& s) {
+  SensorView view;
+  view.time = reading.time;
+  view.origin = horizontal(reading.origin);
+  view.heading = reading.heading;
+  view.range = config_.range;
+  view.half_fov = 0.5 * config_.fov_deg * kPi / 180.0;
+  // Most readings of a swarm in open air return nothing: no segmentation then.
+  if (std::none_of(reading.ranges.begin(), reading.ranges.end(), [](double r) { return std::isfinite(r); })) {
+    if (tracker_.track_count() > 0) tracker_.update(view, {});
+    return;
+  }
   const std::size_t n = fan.size();
   s.points.resize(n);
   for (std::size_t r = 0; r < n; ++r)
@@ -46,7 +57,7 @@ void Perception::update(const RayFan& fan, const SensorReading& reading, Percept
     return std::span<const Vec2>(s.cluster_points).subspan(s.offsets[c], s.offsets[c + 1] - s.offsets[c]);
   };
 
-  const Vec2 viewpoint = horizontal(reading.origin);
+  const Vec2& viewpoint = view.origin;
   s.clusters.resize(static_cast<std::size_t>(clusters));
   for (int c = 0; c < clusters; ++c) {
     ClusterMeasurement& m = s.clusters[static_cast<std::size_t>(c)];
@@ -81,12 +92,6 @@ void Perception::update(const RayFan& fan, const SensorReading& reading, Percept
   for (int c = 0; c < clusters; ++c)
     if (s.merged_into[static_cast<std::size_t>(c)] < 0) s.clusters[kept++] = s.clusters[static_cast<std::size_t>(c)];
   s.clusters.resize(kept);
-  SensorView view;
-  view.time = reading.time;
-  view.origin = viewpoint;
-  view.heading = reading.heading;
-  view.range = config_.range;
-  view.half_fov = 0.5 * config_.fov_deg * kPi / 180.0;
   tracker_.update(view, s.clusters);
 }
 
