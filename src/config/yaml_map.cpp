@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <sstream>
 
 #include "starling/common/number_format.hpp"
@@ -72,12 +73,63 @@ std::string closest_match(const std::string& word, const std::vector<std::string
   return best;
 }
 
-YamlMap::YamlMap(YAML::Node node, std::string file, std::string path)
-    : node_(std::move(node)), file_(std::move(file)), path_(std::move(path)) {
+YamlMap::YamlMap(YAML::Node node, std::string file, std::string path, OverriddenPaths overridden)
+    : node_(std::move(node)), file_(std::move(file)), path_(std::move(path)), overridden_(std::move(overridden)) {
   if (!node_.IsDefined() || node_.IsNull()) {
     node_ = YAML::Node(YAML::NodeType::Map);
   } else if (!node_.IsMap()) {
-    throw InputError(located_message(file_, node_.Mark(), path_, "expected a mapping of keys to values"));
+    throw InputError(message_at(node_.Mark(), path_, "expected a mapping of keys to values"));
+  }
+  if (path_.empty()) reject_duplicate_keys();
+}
+
+const OverriddenPath* YamlMap::overridden_at(const std::string& kp) const {
+  if (!overridden_) return nullptr;
+  // The last override wins, as it does when they are applied.
+  for (auto it = overridden_->rbegin(); it != overridden_->rend(); ++it)
+    if (kp == it->path || kp.rfind(it->path + ".", 0) == 0) return &*it;
+  return nullptr;
+}
+
+std::string YamlMap::message_at(const YAML::Mark& mark, const std::string& kp, const std::string& message) const {
+  if (const OverriddenPath* o = overridden_at(kp))
+    return o->label + ": " + (kp == o->path ? "" : kp + ": ") + message;
+  return located_message(file_, mark, kp, message);
+}
+
+void YamlMap::reject_duplicate_keys() const {
+  // Iterative, and bounded: aliases can make a small file a huge tree.
+  constexpr std::size_t kMaxVisits = std::size_t{1} << 21;
+  std::size_t visits = 0;
+  std::vector<std::pair<YAML::Node, std::string>> todo{{node_, path_}};
+  while (!todo.empty()) {
+    auto [n, path] = std::move(todo.back());
+    todo.pop_back();
+    if (++visits > kMaxVisits)
+      throw InputError(file_ + ": more than " + std::to_string(kMaxVisits) + " values (aliases expanding?)");
+    const auto child_path = [&](const std::string& k) { return path.empty() ? k : path + "." + k; };
+    if (n.IsSequence()) {
+      std::size_t i = 0;
+      for (auto it = n.begin(); it != n.end(); ++it) todo.emplace_back(*it, child_path(std::to_string(i++)));
+      continue;
+    }
+    if (!n.IsMap()) continue;
+    std::map<std::string, YAML::Mark> first_seen;
+    for (auto it = n.begin(); it != n.end(); ++it) {
+      const YAML::Node key = it->first;
+      if (!key.IsScalar()) continue;  // finish() refuses non-scalar keys
+      const std::string kp = child_path(key.Scalar());
+      const auto [first, fresh] = first_seen.emplace(key.Scalar(), key.Mark());
+      if (!fresh) {
+        // An override's marks are columns of its value, not of the file: name the file position only.
+        std::string msg = "duplicate key";
+        if (!overridden_at(kp))
+          msg += "; first given at " + file_ + ":" + std::to_string(first->second.line + 1) + ":" +
+                 std::to_string(first->second.column + 1);
+        throw InputError(message_at(key.Mark(), kp, msg));
+      }
+      todo.emplace_back(it->second, kp);
+    }
   }
 }
 
@@ -97,7 +149,7 @@ void YamlMap::fail(const std::string& key, const std::string& message) const {
 }
 
 void YamlMap::fail_at(const YAML::Node& at, const std::string& key_path, const std::string& message) const {
-  throw InputError(located_message(file_, at.IsDefined() ? at.Mark() : node_.Mark(), key_path, message));
+  throw InputError(message_at(at.IsDefined() ? at.Mark() : node_.Mark(), key_path, message));
 }
 
 double YamlMap::scalar_number(const YAML::Node& n, const std::string& kp, const char* what) const {
@@ -231,12 +283,12 @@ Interval YamlMap::interval(const std::string& key, std::optional<Interval> fallb
 YamlMap YamlMap::map(const std::string& key) {
   YAML::Node n = get(key);
   if (!n.IsDefined()) fail_at(node_, key_path(key), "missing required section (expected a mapping)");
-  return YamlMap(n, file_, key_path(key));
+  return child(n, key_path(key));
 }
 
 YamlMap YamlMap::map_or_empty(const std::string& key) {
   YAML::Node n = get(key);
-  return YamlMap(n.IsDefined() ? n : YAML::Node(YAML::NodeType::Map), file_, key_path(key));
+  return child(n.IsDefined() ? n : YAML::Node(YAML::NodeType::Map), key_path(key));
 }
 
 std::vector<YamlMap> YamlMap::list_of_maps(const std::string& key) {
@@ -244,7 +296,7 @@ std::vector<YamlMap> YamlMap::list_of_maps(const std::string& key) {
   std::vector<YamlMap> out;
   if (!n.IsDefined() || n.IsNull()) return out;
   if (!n.IsSequence()) fail_at(n, key_path(key), "expected a list");
-  for (std::size_t i = 0; i < n.size(); ++i) out.emplace_back(n[i], file_, key_path(key) + "." + std::to_string(i));
+  for (std::size_t i = 0; i < n.size(); ++i) out.push_back(child(n[i], key_path(key) + "." + std::to_string(i)));
   return out;
 }
 

@@ -149,7 +149,7 @@ MotionSpec read_motion(YamlMap& m, bool planar) {
           m.fail_at(wps[i], kp, "expected a list of " + std::to_string(n) + " numbers");
         YAML::Node wrapper;
         wrapper["p"] = wps[i];
-        YamlMap pm(wrapper, m.file(), kp);
+        YamlMap pm = m.child(wrapper, kp);
         auto v = pm.numbers("p", n);
         spec.waypoints.emplace_back(v[0], v[1], planar ? 0.0 : v[2]);
       }
@@ -320,13 +320,13 @@ void validate_cross_fields(const Scenario& s, YamlMap& root) {
   }
 }
 
-Scenario read_root(YAML::Node doc, const std::string& source) {
+Scenario read_root(YAML::Node doc, const std::string& source, OverriddenPaths overridden) {
   if (!doc.IsDefined() || doc.IsNull())
     throw InputError(source + ": empty scenario (expected a mapping with at least duration and leader)");
   if (!doc.IsMap()) throw InputError(located_message(source, doc.Mark(), "", "expected a mapping of keys to values at the top level"));
   if (tree_depth(doc, kMaxScenarioDepth + 1) > kMaxScenarioDepth)
     throw InputError(source + ": nesting deeper than " + std::to_string(kMaxScenarioDepth) + " levels");
-  YamlMap root(doc, source, "");
+  YamlMap root(doc, source, "", std::move(overridden));
   Scenario s;
   s.source = source;
   s.name = root.text("name", std::filesystem::path(source).stem().string());
@@ -400,12 +400,18 @@ Scenario parse_scenario(const std::string& text, const std::string& source, cons
   } catch (const YAML::Exception& e) {
     throw InputError(source + ": not valid YAML: " + e.msg);
   }
+  auto overridden = std::make_shared<std::vector<OverriddenPath>>();
   if (!overrides.empty()) {
     if (!doc.IsMap()) throw InputError(source + ": --set needs a scenario whose top level is a mapping");
-    for (const auto& o : overrides) apply_override(doc, o, source);
+    // The file's own keys are checked before overrides replace some of them.
+    const YamlMap file_keys(doc, source, "");  // its constructor refuses duplicate keys
+    for (const auto& o : overrides) {
+      apply_override(doc, o, source);
+      overridden->push_back({o.path, "--set " + o.path + "=" + o.value});
+    }
   }
   try {
-    return read_root(doc, source);
+    return read_root(doc, source, std::move(overridden));
   } catch (const YAML::Exception& e) {  // defensive: a conversion we did not anticipate
     throw InputError(located_message(source, e.mark, "", e.msg));
   }

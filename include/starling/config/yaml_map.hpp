@@ -1,10 +1,13 @@
 #pragma once
 // Strict reading of a YAML mapping: every key read is remembered, and
 // `finish()` rejects the ones nobody asked for, suggesting the closest valid
-// key. Every error carries `file:line:col: key.path: what was expected`.
+// key. Every error carries `file:line:col: key.path: what was expected`, or
+// `--set key.path=value: what was expected` when the value came from an override.
+// The root map refuses duplicate keys at any depth (yaml-cpp keeps both silently).
 
 #include <yaml-cpp/yaml.h>
 
+#include <memory>
 #include <optional>
 #include <set>
 #include <string>
@@ -15,10 +18,21 @@
 
 namespace starling {
 
+/// A key path whose value was replaced by an override, and how messages name it
+/// (e.g. `--set swarm.count=2000000`); errors at or below `path` cite `label`.
+struct OverriddenPath {
+  std::string path;
+  std::string label;
+};
+using OverriddenPaths = std::shared_ptr<const std::vector<OverriddenPath>>;
+
 class YamlMap {
  public:
-  /// `node` must be a mapping (checked); `path` is its key path ("" at the root).
-  YamlMap(YAML::Node node, std::string file, std::string path);
+  /// `node` must be a mapping (checked); `path` is its key path ("" at the root,
+  /// where the whole tree is checked for duplicate keys).
+  YamlMap(YAML::Node node, std::string file, std::string path, OverriddenPaths overridden = nullptr);
+  /// A map below this one (same file and overrides), e.g. a wrapper around a list entry.
+  YamlMap child(YAML::Node node, std::string path) const { return YamlMap(std::move(node), file_, std::move(path), overridden_); }
 
   bool has(const std::string& key) const;
   const std::string& path() const { return path_; }
@@ -51,13 +65,22 @@ class YamlMap {
 
   std::string key_path(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
 
+  /// `file:line:col: key.path: message`, or `LABEL: [rest.of.path: ]message` for an overridden path.
+  std::string message_at(const YAML::Mark& mark, const std::string& key_path, const std::string& message) const;
+
+  /// Refuses a mapping that gives a key twice, anywhere below this one: the message
+  /// names the second occurrence and the first (`file:line:col`).
+  void reject_duplicate_keys() const;
+
  private:
+  const OverriddenPath* overridden_at(const std::string& key_path) const;
   YAML::Node get(const std::string& key);
   double scalar_number(const YAML::Node& n, const std::string& key_path, const char* what) const;
 
   YAML::Node node_;
   std::string file_;
   std::string path_;
+  OverriddenPaths overridden_;
   mutable std::set<std::string> used_;
 };
 

@@ -107,5 +107,38 @@ TEST(ScenarioLoader, OverridePathsMustExist) {
   EXPECT_THROW(Override::parse("novalue"), InputError);
 }
 
+TEST(ScenarioLoader, DuplicateKeysAreRefusedAtAnyDepthWithBothPositions) {
+  EXPECT_EQ(error_of(std::string(kMinimal) + "duration: 3\n"),
+            "bad.yaml:5:1: duration: duplicate key; first given at bad.yaml:3:1");
+  EXPECT_EQ(error_of(std::string(kMinimal) + "vehicle:\n  v_min: 9\n  v_max: 20\n  v_min: 10\n"),
+            "bad.yaml:8:3: vehicle.v_min: duplicate key; first given at bad.yaml:6:3");
+  EXPECT_EQ(error_of(std::string(kMinimal) + "obstacles:\n  - {shape: sphere, center: [50, 50, 5], radius: 2, radius: 3}\n"),
+            "bad.yaml:6:53: obstacles.0.radius: duplicate key; first given at bad.yaml:6:42");
+  // Duplicates are refused also when an override replaces one of them, and inside an override's value.
+  EXPECT_EQ(error_of(std::string(kMinimal) + "seed: 2\nseed: 3\n", {{"seed", "4"}}),
+            "bad.yaml:6:1: seed: duplicate key; first given at bad.yaml:5:1");
+  EXPECT_EQ(error_of(kMinimal, {{"swarm", "{count: 4, count: 5}"}}),
+            "--set swarm={count: 4, count: 5}: swarm.count: duplicate key");
+  // The same key in two different mappings is fine.
+  EXPECT_EQ(error_of(std::string(kMinimal) + "obstacles:\n  - {shape: sphere, center: [50, 50, 5], radius: 2}\n"
+                                              "  - {shape: sphere, center: [80, 50, 5], radius: 2}\n"),
+            "");
+}
+
+TEST(ScenarioLoader, OverrideErrorsNameTheOverrideNotTheFile) {
+  EXPECT_EQ(error_of(kMinimal, {{"swarm.count", "2000000"}}),
+            "--set swarm.count=2000000: expected an integer in [1, 100000], got 2000000");
+  EXPECT_EQ(error_of(kMinimal, {{"leader.start", "[0, x, 0]"}}),
+            "--set leader.start=[0, x, 0]: leader.start.1: expected a number, got 'x'");
+  EXPECT_EQ(error_of(kMinimal, {{"vehicle", "{v_mni: 3}"}}),
+            "--set vehicle={v_mni: 3}: vehicle.v_mni: unknown key 'v_mni' (did you mean 'v_min'?)");
+  // Cross-field checks name the override too; the last override of a path is the one cited.
+  EXPECT_EQ(error_of(kMinimal, {{"dt", "0.01"}, {"dt", "0.3"}}).rfind("--set dt=0.3: expected dt <= 0.15", 0), 0u)
+      << error_of(kMinimal, {{"dt", "0.3"}});
+  // Errors in the file's own keys still point into the file.
+  EXPECT_EQ(error_of(std::string(kMinimal) + "swarm:\n  count: -3\n", {{"dt", "0.02"}}),
+            "bad.yaml:6:10: swarm.count: expected an integer in [1, 100000], got -3");
+}
+
 }  // namespace
 }  // namespace starling

@@ -80,6 +80,23 @@ TEST(SweepFile, RefusalsNameFileLineColumnAndKey) {
             "s.yaml:6:1: ");
 }
 
+TEST(SweepFile, DuplicateKeysAreRefusedAtAnyDepthWithBothPositions) {
+  EXPECT_EQ(refusal("base: dynamic_threat.yaml\nseeds: 2\nseeds: 3\n"),
+            "s.yaml:3:1: seeds: duplicate key; first given at s.yaml:2:1");
+  EXPECT_EQ(refusal("base: dynamic_threat.yaml\ngrid:\n  swarm.count: [4]\n  swarm.count: [6]\n"),
+            "s.yaml:4:3: grid.swarm.count: duplicate key; first given at s.yaml:3:3");
+  EXPECT_EQ(refusal("base: dynamic_threat.yaml\nset: {leader: {start: [0, 0, 0], start: [1, 1, 1]}}\n"),
+            "s.yaml:2:34: set.leader.start: duplicate key; first given at s.yaml:2:16");
+}
+
+TEST(SweepFile, OverrideErrorsNameTheSweepEntryAndTheOverride) {
+  // The sweep's `set` and `grid` values reach the scenario as overrides: the message names the
+  // sweep-file entry, then the override, never a position in the base scenario.
+  const std::string bad = refusal("base: dynamic_threat.yaml\nset: {swarm.count: 2000000}\n", true);
+  EXPECT_EQ(bad, "s.yaml:2:7: set.swarm.count: rejected by " + kScenarios +
+                     "/dynamic_threat.yaml: --set swarm.count=2000000: expected an integer in [1, 100000], got 2000000");
+}
+
 TEST(SweepFile, ScenarioKeysAreValidatedBeforeAnyRun) {
   // A path that does not exist in the scenario.
   const std::string missing = refusal("base: dynamic_threat.yaml\ngrid: {swarm.cont: [4, 6]}\n", true);

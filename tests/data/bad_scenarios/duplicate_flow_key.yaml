@@ -1,0 +1,3 @@
+name: bad
+duration: 2.0
+leader: {start: [0, 0, 0], velocity: [6, 6, 4], start: [1, 1, 1]}
