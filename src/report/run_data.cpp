@@ -1,51 +1,27 @@
 #include "starling/report/run_data.hpp"
 
+#include <cmath>
 #include <fstream>
 #include <sstream>
 
 #include "starling/common/errors.hpp"
 #include "starling/report/csv_table.hpp"
+#include "starling/report/run_summary.hpp"
 #include "starling/scenario/load_scenario.hpp"
 
 namespace starling::report {
 
 namespace {
 
-nlohmann::json read_summary(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw InputError(file.string() + ": cannot read (is this a run directory written by `starling run`?)");
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(in);
-  } catch (const nlohmann::json::parse_error& e) {
-    throw InputError(file.string() + ": not valid JSON: " + e.what());
-  }
-  const auto require = [&](const char* key, auto check, const char* what) {
-    if (!j.is_object() || !j.contains(key) || !check(j[key]))
-      throw InputError(file.string() + ": field \"" + key + "\": expected " + what);
-  };
-  require(
-      "scenario", [](const nlohmann::json& v) { return v.is_string(); }, "a string");
-  require(
-      "controller", [](const nlohmann::json& v) { return v.is_string(); }, "a string");
-  require(
-      "profile", [](const nlohmann::json& v) { return v.is_string(); }, "a string");
-  require(
-      "seed", [](const nlohmann::json& v) { return v.is_number_unsigned(); }, "a non-negative integer");
-  require(
-      "uav_count", [](const nlohmann::json& v) { return v.is_number_unsigned() && v.get<std::uint64_t>() >= 1; },
-      "a positive integer");
-  require(
-      "complete", [](const nlohmann::json& v) { return v.is_boolean(); }, "true or false");
-  return j;
-}
-
 /// Index column -> int, checked against the number of entities.
 int checked_id(double v, std::size_t limit, const std::filesystem::path& file, std::size_t row, const char* what) {
-  if (!(v >= 0) || v != static_cast<double>(static_cast<long long>(v)) || v >= static_cast<double>(limit)) {
+  // Range first: converting a huge double to an integer is undefined.
+  if (!(v >= 0) || v >= static_cast<double>(limit) || v != std::floor(v)) {
     std::ostringstream msg;
-    msg << file.string() << ":" << row + 2 << ": column \"id\": expected a " << what << " index 0 to " << limit - 1
-        << ", found " << v;
+    msg << file.string() << ":" << row + 2 << ": column \"id\": ";
+    if (limit == 0) msg << "expected no rows (the scenario has no " << what << ")";
+    else msg << "expected a " << what << " index 0 to " << limit - 1;
+    msg << ", found " << v;
     throw InputError(msg.str());
   }
   return static_cast<int>(v);
@@ -67,13 +43,18 @@ RunData load_run(const std::filesystem::path& dir) {
     throw InputError(dir.string() + ": not a directory (expected a run directory written by `starling run`)");
   RunData r;
   r.dir = dir;
-  r.summary = read_summary(dir / "summary.json");
+  r.summary = read_run_summary(dir / "summary.json");
   r.controller = r.summary["controller"].get<std::string>();
   r.profile = r.summary["profile"].get<std::string>();
   r.seed = r.summary["seed"].get<std::uint64_t>();
-  r.uav_count = r.summary["uav_count"].get<int>();
   r.complete = r.summary["complete"].get<bool>();
   r.scenario = load_scenario((dir / "scenario.yaml").string());
+  // The count sizes the tracks: it must be the scenario's, not any number a file claims.
+  if (r.summary["uav_count"].get<std::uint64_t>() != static_cast<std::uint64_t>(r.scenario.swarm.count))
+    throw InputError((dir / "summary.json").string() + ": field \"uav_count\": expected " +
+                     std::to_string(r.scenario.swarm.count) + " (swarm.count of scenario.yaml), found " +
+                     r.summary["uav_count"].dump());
+  r.uav_count = r.scenario.swarm.count;
 
   {
     const auto file = dir / "trajectory.csv";

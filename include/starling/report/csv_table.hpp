@@ -1,7 +1,7 @@
 #pragma once
-// Reading one of a run's CSV files (docs/FORMATS.md) into columns. Columns are
-// found by header name, so columns added at the end by a later format version
-// are ignored rather than misread.
+// Reading one of a run's CSV files (docs/FORMATS.md) into columns, through the
+// strict CsvReader: columns are found by header name, so columns added at the
+// end by a later format version are ignored rather than misread.
 
 #include <filesystem>
 #include <string>
@@ -28,8 +28,7 @@ class CsvTable {
 };
 
 /// Reads `file`, keeping the listed numeric and text columns.
-/// @throws InputError `file: cannot read` / `file:1: missing column "x" (header: ...)` /
-///         `file:LINE: expected N fields, found M` / `file:LINE: column "x": expected a number, found "..."`.
+/// @throws InputError as CsvReader does (`file:LINE: ...`).
 CsvTable read_csv_table(const std::filesystem::path& file, const std::vector<std::string>& numeric_columns,
                         const std::vector<std::string>& text_columns = {});
 
