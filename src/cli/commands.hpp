@@ -12,6 +12,7 @@ inline constexpr int kExitOk = 0;
 inline constexpr int kExitInternal = 1;
 inline constexpr int kExitBadInput = 2;
 inline constexpr int kExitFault = 3;
+inline constexpr int kExitOutput = 4;  ///< an output could not be written (disk full, permissions)
 inline constexpr int kExitInterrupted = 130;
 
 void set_exit_code(int code);

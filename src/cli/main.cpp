@@ -1,6 +1,6 @@
 // `starling`: the command-line front end. Exit codes: 0 success, 1 internal
 // error, 2 bad input (scenario, flags, output directory), 3 numerical fault,
-// 130 interrupted (SIGINT/SIGTERM).
+// 4 an output could not be written (disk full), 130 interrupted (SIGINT/SIGTERM).
 
 #include <CLI/CLI.hpp>
 
@@ -35,6 +35,9 @@ int main(int argc, char** argv) {
   } catch (const starling::InputError& e) {
     std::cerr << "error: " << e.what() << "\n";
     return kExitBadInput;
+  } catch (const starling::OutputError& e) {
+    std::cerr << "error: cannot write output: " << e.what() << "\n";
+    return kExitOutput;
   } catch (const std::exception& e) {
     std::cerr << "internal error: " << e.what() << "\n";
     return kExitInternal;

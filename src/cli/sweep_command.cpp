@@ -60,7 +60,9 @@ int sweep_command() {
               << " lost; tables in " << dir << "/runs.csv and " << dir << "/aggregate.csv"
               << (r.plots.empty() ? "" : ", plots in " + dir + "/plots/") << "\n";
   if (r.lost > 0) {
-    std::cerr << "error: " << r.lost << " runs lost (status lost in runs.csv); run the same command again to retry them\n";
+    std::cerr << "error: " << r.lost << " runs lost (status lost in runs.csv"
+              << (r.lost_message.empty() ? "" : "; the first: " + r.lost_message)
+              << "); run the same command again to retry them\n";
     return kExitInternal;
   }
   return kExitOk;

@@ -2,7 +2,8 @@
 
 #include <cerrno>
 #include <cstring>
-#include <stdexcept>
+
+#include "starling/common/errors.hpp"
 
 namespace starling {
 
@@ -16,7 +17,7 @@ AtomicFile::AtomicFile(std::filesystem::path target) : target_(std::move(target)
   name += ".partial";  // built step by step: GCC 12 gives a false -Wrestrict on "." + s + "..."
   partial_ = target_.parent_path() / name;
   file_ = std::fopen(partial_.c_str(), "wb");
-  if (!file_) throw std::runtime_error(partial_.string() + ": cannot create: " + std::strerror(errno));
+  if (!file_) throw OutputError(partial_.string() + ": cannot create: " + std::strerror(errno));
   buffer_.reserve(kBufferBytes);
 }
 
@@ -31,20 +32,23 @@ void AtomicFile::write(std::string_view data) {
 
 void AtomicFile::flush_buffer() {
   if (!buffer_.empty() && std::fwrite(buffer_.data(), 1, buffer_.size(), file_) != buffer_.size())
-    throw std::runtime_error(partial_.string() + ": write failed: " + std::strerror(errno));
+    throw OutputError(partial_.string() + ": write failed: " + std::strerror(errno));
   buffer_.clear();
 }
 
 void AtomicFile::commit() {
   if (!file_) return;
   flush_buffer();
-  const bool ok = std::fflush(file_) == 0;
-  std::fclose(file_);
+  // fclose() can be the call that reports a full disk (the last buffered block): check both.
+  const bool flushed = std::fflush(file_) == 0;
+  const int flush_errno = errno;
+  const bool closed = std::fclose(file_) == 0;
   file_ = nullptr;
-  if (!ok) throw std::runtime_error(partial_.string() + ": write failed: " + std::strerror(errno));
+  if (!flushed || !closed)
+    throw OutputError(partial_.string() + ": write failed: " + std::strerror(flushed ? errno : flush_errno));
   std::error_code ec;
   std::filesystem::rename(partial_, target_, ec);
-  if (ec) throw std::runtime_error(target_.string() + ": cannot rename into place: " + ec.message());
+  if (ec) throw OutputError(target_.string() + ": cannot rename into place: " + ec.message());
 }
 
 void write_file_atomically(const std::filesystem::path& target, std::string_view data) {

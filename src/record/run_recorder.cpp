@@ -1,5 +1,6 @@
 #include "starling/record/run_recorder.hpp"
 
+#include "starling/common/errors.hpp"
 #include "starling/common/number_format.hpp"
 #include "starling/scenario/load_scenario.hpp"
 
@@ -16,6 +17,11 @@ void field(std::string& line, double v) {
 
 RunRecorder::RunRecorder(const std::filesystem::path& dir, const Scenario& scenario, bool record_series)
     : dir_(dir), scenario_(scenario) {
+  // A summary left by an earlier run in this directory (--force) must not vouch for this one,
+  // which may yet be killed or fail to write: it comes back only with this run's end.
+  std::error_code ec;
+  std::filesystem::remove(dir / "summary.json", ec);
+  if (ec) throw OutputError((dir / "summary.json").string() + ": cannot remove the previous run's summary: " + ec.message());
   if (!record_series) return;
   trajectory_.emplace(dir / "trajectory.csv");
   leader_.emplace(dir / "leader.csv");

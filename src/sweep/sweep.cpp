@@ -77,6 +77,7 @@ void SweepSession::record(const RunSpec& run, RunRow&& row) {
   }
   failed_ += row.status == RowStatus::fault || row.status == RowStatus::error;
   lost_ += row.status == RowStatus::lost;
+  if (row.status == RowStatus::lost && lost_message_.empty()) lost_message_ = row.message;
   rows_[run.index] = std::move(row);
   ++done_;
   if (progress_) progress_->update(done_, failed_ + lost_);
@@ -89,6 +90,7 @@ SweepOutcome SweepSession::finish() {
   out.resumed = resumed_;
   out.failed = failed_;
   out.lost = lost_;
+  out.lost_message = lost_message_;
   if (progress_) progress_->finish(done_, failed_ + lost_);
   const bool all = std::all_of(rows_.begin(), rows_.end(), [](const auto& r) { return r.has_value(); });
   if (!all || (options_.stop && options_.stop->load())) {
@@ -99,10 +101,17 @@ SweepOutcome SweepSession::finish() {
   rows.reserve(rows_.size());
   for (auto& r : rows_) rows.push_back(*r);
   const auto& dir = options_.out_dir;
-  write_file_atomically(dir / "sweep.yaml", spec_.text);
-  write_runs_csv(dir / "runs.csv", spec_, list_, rows);
-  write_aggregate_csv(dir / "aggregate.csv", spec_, list_, rows);
-  write_timing_csv(dir / "timing.csv", list_, rows);
+  try {
+    write_file_atomically(dir / "sweep.yaml", spec_.text);
+    write_runs_csv(dir / "runs.csv", spec_, list_, rows);
+    write_aggregate_csv(dir / "aggregate.csv", spec_, list_, rows);
+    write_timing_csv(dir / "timing.csv", list_, rows);
+  } catch (const OutputError&) {
+    // Some tables but not all would pass for a finished sweep: none, and the next start writes them.
+    std::error_code ec;
+    for (const char* f : kResultFiles) std::filesystem::remove(dir / f, ec);
+    throw;
+  }
   if (options_.plots) {
     try {
       out.plots = write_plots(dir, spec_, list_, rows);

@@ -19,7 +19,7 @@ class AtomicFile {
 
   /// Appends; data is buffered and written in large blocks.
   void write(std::string_view data);
-  /// Flushes, closes and renames into place. Throws std::runtime_error on I/O failure.
+  /// Flushes, closes and renames into place. Throws OutputError on I/O failure (e.g. a full disk).
   void commit();
   const std::filesystem::path& target() const { return target_; }
 

@@ -35,6 +35,7 @@ struct SweepOutcome {
   std::size_t resumed = 0;    ///< taken from DIR/runs/ instead of run
   std::size_t failed = 0;     ///< status fault or error (results; not run again on resume)
   std::size_t lost = 0;       ///< no result (internal error or a dead MPI rank); run again on resume
+  std::string lost_message;   ///< why the first lost run was lost (e.g. a full disk), for the error message
   bool interrupted = false;   ///< stopped before every run finished: no result tables written
   std::vector<std::filesystem::path> plots;
   std::string plot_warning;   ///< why plots are missing, if they are
@@ -72,6 +73,7 @@ class SweepSession {
   ResultStore store_;
   std::vector<std::optional<RunRow>> rows_;
   std::size_t resumed_ = 0, done_ = 0, failed_ = 0, lost_ = 0;
+  std::string lost_message_;
   std::optional<SweepProgress> progress_;
 };
 
