@@ -1,8 +1,11 @@
 // End-to-end frame output: `starling run --frames`, `starling render RUN_DIR`,
-// --video without ffmpeg, refusals, and that rendering never changes a run.
+// --video with ffmpeg (checked by ffprobe) and without it, refusals, and that
+// rendering never changes a run.
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <iterator>
 
@@ -144,6 +147,39 @@ TEST(Frames, VideoNeedsFfmpegAndOtherwiseKeepsTheFrames) {
   EXPECT_NE(output.find("ffmpeg is not installed"), std::string::npos) << output;
   EXPECT_FALSE(std::filesystem::exists(dir / "v.mp4"));
   EXPECT_EQ(count_frames(dir / "run" / "frames"), 3);  // --video alone keeps its frames beside the records
+}
+
+/// Runs a shell command; its standard output.
+std::string shell_output(const std::string& cmd) {
+  std::string out;
+  FILE* p = popen(cmd.c_str(), "r");
+  if (!p) return out;
+  char buf[512];
+  for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, p)) > 0;) out.append(buf, n);
+  pclose(p);
+  return out;
+}
+
+TEST(Frames, VideoIsAnH264Mp4OfEveryFrameAtTheFrameSize) {
+  if (std::system("command -v ffmpeg > /dev/null && command -v ffprobe > /dev/null") != 0) {
+    // scripts/setup installs ffmpeg: in CI its absence is a failure, elsewhere a skip.
+    if (std::getenv("CI")) FAIL() << "ffmpeg/ffprobe not installed (scripts/setup installs them)";
+    GTEST_SKIP() << "ffmpeg/ffprobe not installed (scripts/setup installs them)";
+  }
+  const auto dir = scratch_dir();
+  const auto video = dir / "v.mp4";
+  // 2 s at dt = 0.025 is 80 steps; frames at steps 0, 10, ..., 80.
+  const auto r = run_cli(run_args(dir / "run", {"--frames", (dir / "frames").string(), "--every", "10", "--size",
+                                                "96x64", "--video", video.string()}));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  ASSERT_TRUE(std::filesystem::exists(video)) << r.output;
+  const std::string probe = shell_output(
+      "ffprobe -v error -select_streams v:0 -count_frames -show_entries stream=codec_name,width,height,nb_read_frames "
+      "-of default=noprint_wrappers=1 '" + video.string() + "'");
+  EXPECT_NE(probe.find("codec_name=h264\n"), std::string::npos) << probe;
+  EXPECT_NE(probe.find("width=96\n"), std::string::npos) << probe;
+  EXPECT_NE(probe.find("height=64\n"), std::string::npos) << probe;
+  EXPECT_NE(probe.find("nb_read_frames=9\n"), std::string::npos) << probe;
 }
 
 #else
