@@ -103,7 +103,9 @@ void YamlMap::reject_duplicate_keys() const {
   std::size_t visits = 0;
   std::vector<std::pair<YAML::Node, std::string>> todo{{node_, path_}};
   while (!todo.empty()) {
-    auto [n, path] = std::move(todo.back());
+    // Not a structured binding: clang 14 cannot capture one in the lambda below.
+    const YAML::Node n = todo.back().first;
+    const std::string path = std::move(todo.back().second);
     todo.pop_back();
     if (++visits > kMaxVisits)
       throw InputError(file_ + ": more than " + std::to_string(kMaxVisits) + " values (aliases expanding?)");
