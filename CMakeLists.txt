@@ -15,6 +15,7 @@ option(STARLING_WERROR "Treat warnings in Starling's own code as errors" ON)
 option(STARLING_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
 option(STARLING_BUILD_BENCH "Build the Google Benchmark targets in bench/ (needs libbenchmark-dev)" ON)
 option(STARLING_MPI "Build the MPI driver of `starling sweep` (needs libopenmpi-dev)" OFF)
+option(STARLING_TSAN "Build with ThreadSanitizer (clang; scripts/tsan)" OFF)
 option(STARLING_FUZZ "Build the libFuzzer targets (needs clang); instruments all of Starling" OFF)
 
 find_package(PkgConfig REQUIRED)
@@ -38,6 +39,10 @@ if(STARLING_SANITIZE)
   target_compile_options(starling_flags INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
     -fno-sanitize-recover=undefined)
   target_link_options(starling_flags INTERFACE -fsanitize=address,undefined)
+endif()
+if(STARLING_TSAN)
+  target_compile_options(starling_flags INTERFACE -fsanitize=thread -fno-omit-frame-pointer)
+  target_link_options(starling_flags INTERFACE -fsanitize=thread)
 endif()
 if(STARLING_FUZZ)
   target_compile_options(starling_flags INTERFACE -fsanitize=fuzzer-no-link,address,undefined

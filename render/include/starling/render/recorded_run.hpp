@@ -2,7 +2,8 @@
 // Reads a run directory written by `starling run` (docs/FORMATS.md) back as
 // snapshots, sample by sample, streaming (memory does not grow with the run):
 // scenario.yaml for the obstacle shapes, names and settings; trajectory.csv,
-// leader.csv, obstacles.csv and metrics.csv for the recorded states.
+// leader.csv, obstacles.csv and metrics.csv for the recorded states, through
+// the same strict reader as `plot` (report::CsvReader, read_run_summary).
 
 #include <filesystem>
 #include <memory>
@@ -14,8 +15,8 @@ namespace starling::render {
 
 class RecordedRun {
  public:
-  /// Opens the files. Throws InputError naming the file that is missing,
-  /// has the wrong header, or a scenario.yaml that does not load.
+  /// Opens the files. Throws InputError naming the file that is missing, lacks
+  /// a column, is of another format version, or a scenario.yaml that does not load.
   explicit RecordedRun(const std::filesystem::path& run_dir);
   ~RecordedRun();
   RecordedRun(const RecordedRun&) = delete;
