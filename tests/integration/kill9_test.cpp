@@ -129,14 +129,23 @@ std::vector<std::string> long_run(const fs::path& out, bool force) {
   return a;
 }
 
+/// Waits (up to 30 s) until `file` exists.
+void wait_for(const fs::path& file) {
+  const auto deadline = Clock::now() + std::chrono::seconds(30);
+  while (!fs::exists(file) && Clock::now() < deadline) std::this_thread::sleep_for(std::chrono::milliseconds(2));
+}
+
 TEST(Kill9, AKilledRunLeavesNoFileClaimingToBeComplete) {
+  // Killed at a random moment after it has started writing (its partial trajectory exists).
   const auto dir = scratch_dir();
   std::mt19937 rng = moments();
-  std::uniform_int_distribution<long> delay(150, 1500);
+  std::uniform_int_distribution<long> delay(0, 1000);
   for (int k = 0; k < 3; ++k) {
     const auto run = dir / ("run" + std::to_string(k));
     const long ms = delay(rng);
-    ASSERT_TRUE(kill_after(spawn(long_run(run, false)), std::chrono::milliseconds(ms))) << "finished within " << ms << " ms";
+    const pid_t pid = spawn(long_run(run, false));
+    wait_for(run / ".trajectory.csv.partial");
+    ASSERT_TRUE(kill_after(pid, std::chrono::milliseconds(ms))) << "finished within " << ms << " ms";
     expect_nothing_claims_completion(run);
   }
 }
@@ -150,9 +159,7 @@ TEST(Kill9, AKilledRunDoesNotInheritTheCompleteSummaryOfThePreviousRun) {
   ASSERT_TRUE(fs::exists(run / "summary.json"));
   // Killed once its own partial trajectory exists, i.e. after it has started writing.
   const pid_t pid = spawn(long_run(run, true));
-  const auto deadline = Clock::now() + std::chrono::seconds(30);
-  while (!fs::exists(run / ".trajectory.csv.partial") && Clock::now() < deadline)
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  wait_for(run / ".trajectory.csv.partial");
   ASSERT_TRUE(kill_after(pid, std::chrono::milliseconds(200)));
   // The earlier run's summary said "complete": true; it must be gone, or plot would trust it.
   EXPECT_FALSE(fs::exists(run / "summary.json"));
