@@ -32,9 +32,10 @@ FrameArgs g_frames;  // --frames and the options beside it (docs/RENDERING.md)
 int run_command() {
   std::vector<Override> overrides;
   for (const auto& s : g_run.sets) overrides.push_back(Override::parse(s));
-  if (!g_run.controller.empty()) overrides.push_back({"controller.type", g_run.controller});
-  if (!g_run.sensor.empty()) overrides.push_back({"sensor.type", g_run.sensor});
-  if (g_run.seed >= 0) overrides.push_back({"seed", std::to_string(g_run.seed)});
+  if (!g_run.controller.empty())
+    overrides.push_back({"controller.type", g_run.controller, "--controller " + g_run.controller});
+  if (!g_run.sensor.empty()) overrides.push_back({"sensor.type", g_run.sensor, "--sensor " + g_run.sensor});
+  if (g_run.seed >= 0) overrides.push_back({"seed", std::to_string(g_run.seed), "--seed " + std::to_string(g_run.seed)});
   const Scenario scenario = load_scenario(g_run.scenario, overrides);
 
   RunOptions options;

@@ -93,7 +93,7 @@ const OverriddenPath* YamlMap::overridden_at(const std::string& kp) const {
 
 std::string YamlMap::message_at(const YAML::Mark& mark, const std::string& kp, const std::string& message) const {
   if (const OverriddenPath* o = overridden_at(kp))
-    return o->label + ": " + (kp == o->path ? "" : kp + ": ") + message;
+    return o->label + ": " + (kp == o->path && o->label_shows_path ? "" : kp + ": ") + message;
   return located_message(file_, mark, kp, message);
 }
 

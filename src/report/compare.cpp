@@ -59,7 +59,7 @@ CompareResult run_compare(const CompareOptions& o, std::ostream& progress) {
   for (int c = 0; c < 2; ++c)
     for (std::uint64_t seed : seeds) {
       std::vector<Override> ov = base;
-      ov.push_back({"controller.type", o.controllers[c]});
+      ov.push_back({"controller.type", o.controllers[c], "--controllers " + o.controllers[0] + "," + o.controllers[1]});
       ov.push_back({"seed", std::to_string(seed)});
       scenarios[c].push_back(load_scenario(o.scenario_path, ov));
     }

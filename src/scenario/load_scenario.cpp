@@ -407,7 +407,8 @@ Scenario parse_scenario(const std::string& text, const std::string& source, cons
     const YamlMap file_keys(doc, source, "");  // its constructor refuses duplicate keys
     for (const auto& o : overrides) {
       apply_override(doc, o, source);
-      overridden->push_back({o.path, "--set " + o.path + "=" + o.value});
+      if (o.origin.empty()) overridden->push_back({o.path, "--set " + o.path + "=" + o.value});
+      else overridden->push_back({o.path, o.origin, false});
     }
   }
   try {

@@ -130,6 +130,21 @@ TEST(RunCommand, BadScenarioExitsWithCode2AndWritesNothing) {
   EXPECT_FALSE(std::filesystem::exists(out));
 }
 
+TEST(RunCommand, OverrideErrorsNameTheOverrideNotTheScenarioFile) {
+  const auto dir = scratch_dir();
+  const std::string scenario = source_path("scenarios/obstacle_dense.yaml").string();
+  auto r = run_cli({"run", scenario, "--out", (dir / "a").string(), "--set", "swarm.count=2000000"});
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("error: --set swarm.count=2000000: expected an integer in [1, 100000]"), std::string::npos)
+      << r.output;
+  EXPECT_EQ(r.output.find(scenario + ":1:1"), std::string::npos) << r.output;
+  r = run_cli({"run", scenario, "--out", (dir / "b").string(), "--controller", "olfati"});
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("error: --controller olfati: controller.type: expected one of"), std::string::npos) << r.output;
+  EXPECT_FALSE(std::filesystem::exists(dir / "a"));
+  EXPECT_FALSE(std::filesystem::exists(dir / "b"));
+}
+
 TEST(RunCommand, SigtermLeavesConsistentIncompleteOutputs) {
   const auto out = scratch_dir();
   std::filesystem::remove(out);

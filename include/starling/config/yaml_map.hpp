@@ -19,10 +19,12 @@
 namespace starling {
 
 /// A key path whose value was replaced by an override, and how messages name it
-/// (e.g. `--set swarm.count=2000000`); errors at or below `path` cite `label`.
+/// (e.g. `--set swarm.count=2000000`); errors at or below `path` cite `label`,
+/// then the key path unless the label already shows it (as `--set path=...` does).
 struct OverriddenPath {
   std::string path;
   std::string label;
+  bool label_shows_path = true;
 };
 using OverriddenPaths = std::shared_ptr<const std::vector<OverriddenPath>>;
 

@@ -17,6 +17,9 @@ inline constexpr int kMaxScenarioDepth = 32;
 struct Override {
   std::string path;
   std::string value;
+  /// How messages name it when its value is refused; empty: `--set path=value`
+  /// (e.g. `--controller nope` for the flag that set controller.type).
+  std::string origin = {};
   static Override parse(const std::string& assignment);  // throws InputError
 };
 

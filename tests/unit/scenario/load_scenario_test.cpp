@@ -135,6 +135,10 @@ TEST(ScenarioLoader, OverrideErrorsNameTheOverrideNotTheFile) {
   // Cross-field checks name the override too; the last override of a path is the one cited.
   EXPECT_EQ(error_of(kMinimal, {{"dt", "0.01"}, {"dt", "0.3"}}).rfind("--set dt=0.3: expected dt <= 0.15", 0), 0u)
       << error_of(kMinimal, {{"dt", "0.3"}});
+  // A flag that sets a key names itself, then the key.
+  EXPECT_EQ(error_of(kMinimal, {{"controller.type", "nope", "--controller nope"}})
+                .rfind("--controller nope: controller.type: expected one of", 0),
+            0u);
   // Errors in the file's own keys still point into the file.
   EXPECT_EQ(error_of(std::string(kMinimal) + "swarm:\n  count: -3\n", {{"dt", "0.02"}}),
             "bad.yaml:6:10: swarm.count: expected an integer in [1, 100000], got -3");
