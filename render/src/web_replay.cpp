@@ -14,6 +14,7 @@
 #include "starling/render/recorded_run.hpp"
 #include "starling/report/csv_table.hpp"
 #include "starling/report/run_data.hpp"
+#include "starling/report/run_summary.hpp"
 
 // Layout of the JSON (read by assets/web/view_data.js):
 //   run        names and settings (scenario, controller, dt, sample period, every, ...)
@@ -119,7 +120,7 @@ WebReplayData encode_web_replay(const std::filesystem::path& run_dir, const WebR
   WebReplayData out;
   nlohmann::json& j = out.json;
   j["format"] = 1;
-  j["summary"] = report::read_summary(run_dir / "summary.json");
+  j["summary"] = report::read_run_summary(run_dir / "summary.json");
   const report::CsvTable metrics = report::read_csv_table(
       run_dir / "metrics.csv", {"t", "order", "safety", "tracking_error", "min_obstacle_clearance"});
   j["metrics"] = plot_metrics(metrics);
