@@ -22,6 +22,7 @@ struct RunArgs {
   std::vector<std::string> sets;
   std::string controller;
   std::string sensor;
+  std::string conditions;
   long long seed = -1;
   int threads = 0;
   bool force = false;
@@ -34,6 +35,7 @@ int run_command() {
   for (const auto& s : g_run.sets) overrides.push_back(Override::parse(s));
   if (!g_run.controller.empty()) overrides.push_back({"controller.type", g_run.controller});
   if (!g_run.sensor.empty()) overrides.push_back({"sensor.type", g_run.sensor});
+  if (!g_run.conditions.empty()) overrides.push_back({"conditions", g_run.conditions});
   if (g_run.seed >= 0) overrides.push_back({"seed", std::to_string(g_run.seed)});
   const Scenario scenario = load_scenario(g_run.scenario, overrides);
 
@@ -77,6 +79,8 @@ void add_run_command(CLI::App& app) {
   run->add_option("--set", g_run.sets, "Override a scenario value: key.path=value (repeatable)");
   run->add_option("--controller", g_run.controller, "Override controller.type");
   run->add_option("--sensor", g_run.sensor, "Override sensor.type (raycast | oracle)");
+  run->add_option("--conditions", g_run.conditions,
+                  "Override the conditions preset (ideal | realistic); keys in the file still override it");
   run->add_option("--seed", g_run.seed, "Override the scenario seed")->check(CLI::NonNegativeNumber);
   run->add_option("--threads,-j", g_run.threads, "Worker threads (default 0: all cores); results do not depend on it")
       ->check(CLI::Range(0, 1024));

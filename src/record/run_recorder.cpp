@@ -31,7 +31,9 @@ std::string RunRecorder::trajectory_rows(const Simulation& sim) {
   std::string out;
   const auto uavs = sim.uavs();
   const auto modes = sim.modes();
+  const auto flying = sim.flying();
   for (std::size_t i = 0; i < uavs.size(); ++i) {
+    if (!flying[i]) continue;  // a stopped UAV's rows end where it left the flight
     const UavState& u = uavs[i];
     append_double(out, sim.time());
     out += ',' + std::to_string(i);

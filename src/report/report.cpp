@@ -62,7 +62,7 @@ void scenario_section(Document& d, const ComparisonData& c) {
   std::vector<std::string> items = {
       "name: `" + s.name + "`, " + n(s.duration) + " s at dt = " + n(s.dt) + " s, recorded every " +
           std::to_string(s.record_every) + " steps",
-      "swarm: " + std::to_string(s.swarm.count) + " UAVs, radio range " + n(s.swarm.comm_range) + " m, initial box x " +
+      "swarm: " + std::to_string(s.swarm.count) + " UAVs, radio range " + n(s.radio.range) + " m, initial box x " +
           n(s.swarm.init.x.lo) + " to " + n(s.swarm.init.x.hi) + ", y " + n(s.swarm.init.y.lo) + " to " +
           n(s.swarm.init.y.hi) + ", h " + n(s.swarm.init.h.lo) + " to " + n(s.swarm.init.h.hi) + " m",
       "virtual leader: start " + vec3(s.leader.start) + " m, velocity " + leader_velocity(s.leader) +

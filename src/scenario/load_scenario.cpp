@@ -353,10 +353,16 @@ Scenario read_root(YAML::Node doc, const std::string& source) {
   s.record_every = root.integer("record_every", 4, Bound::between(1, 1e9));
   s.safety_margin = root.number("safety_margin", 0.0, Bound::non_negative());
   s.virtual_zone_clearance = root.number("virtual_zone_clearance", 5.0, Bound::non_negative());
+  // The preset first: it sets the defaults the sections below read over.
+  s.conditions = static_cast<ConditionsPreset>(root.choice("conditions", kConditionsNames, 0));
+  apply_conditions_preset(s.conditions, s);
   {
     YamlMap m = root.map_or_empty("swarm");
     s.swarm.count = m.integer("count", 50, Bound::between(1, kMaxSwarmCount));
-    s.swarm.comm_range = m.number("comm_range", 15.0, Bound::positive());
+    // Refused rather than aliased: one key per quantity, and a file that sets
+    // it meant a range the radio section now owns.
+    if (m.has("comm_range"))
+      m.fail("comm_range", "expected no comm_range here: the radio range is radio.range (docs/SCENARIOS.md, radio)");
     YamlMap im = m.map_or_empty("init");
     YamlParamReader r(im);
     s.swarm.init.visit(r);
@@ -378,6 +384,36 @@ Scenario read_root(YAML::Node doc, const std::string& source) {
     YamlParamReader r(m);
     s.sensor.visit(r);
     m.finish();
+  }
+  {
+    YamlMap m = root.map_or_empty("gnss");
+    YamlParamReader r(m);
+    s.gnss.visit(r);
+    m.finish();
+  }
+  {
+    YamlMap m = root.map_or_empty("radio");
+    YamlParamReader r(m);
+    s.radio.visit(r);
+    m.finish();
+  }
+  {
+    YamlMap m = root.map_or_empty("wind");
+    if (m.has("mean")) {
+      auto v = m.numbers("mean", 3);
+      s.wind.mean = {v[0], v[1], v[2]};
+    }
+    YamlParamReader r(m);
+    s.wind.visit(r);
+    m.finish();
+  }
+  for (auto& fm : root.list_of_maps("faults")) {
+    FaultSpec f;
+    f.uav = fm.integer("uav", std::nullopt, Bound::between(0, s.swarm.count - 1));
+    f.at = fm.number("at", std::nullopt, Bound::between(0.0, s.duration));
+    f.kind = static_cast<FaultKind>(fm.choice("kind", kFaultKindNames, std::nullopt));
+    fm.finish();
+    s.faults.push_back(f);
   }
   {
     YamlMap m = root.map("leader");

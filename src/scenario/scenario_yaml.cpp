@@ -88,7 +88,6 @@ std::string scenario_to_yaml(const Scenario& s) {
 
   out << YAML::Key << "swarm" << YAML::Value << YAML::BeginMap;
   out << YAML::Key << "count" << YAML::Value << s.swarm.count;
-  out << YAML::Key << "comm_range" << YAML::Value << format_double(s.swarm.comm_range);
   SwarmInit init = s.swarm.init;
   emit_params(out, "init", init);
   out << YAML::EndMap;
@@ -108,6 +107,29 @@ std::string scenario_to_yaml(const Scenario& s) {
 
   SensorConfig sensor = s.sensor;
   emit_params(out, "sensor", sensor);
+
+  // The resolved values: the preset is written for the reader, and every key
+  // it set is written out, so reading the file back gives the same run.
+  out << YAML::Key << "conditions" << YAML::Value << std::string(kConditionsNames[static_cast<std::size_t>(s.conditions)]);
+  GnssConfig gnss = s.gnss;
+  emit_params(out, "gnss", gnss);
+  RadioConfig radio = s.radio;
+  emit_params(out, "radio", radio);
+  out << YAML::Key << "wind" << YAML::Value << YAML::BeginMap;
+  emit_point(out, "mean", s.wind.mean, false);
+  {
+    WindConfig wind = s.wind;
+    YamlParamWriter w(out);
+    wind.visit(w);
+  }
+  out << YAML::EndMap;
+  out << YAML::Key << "faults" << YAML::Value << YAML::BeginSeq;
+  for (const auto& f : s.faults) {
+    out << YAML::Flow << YAML::BeginMap << YAML::Key << "uav" << YAML::Value << f.uav << YAML::Key << "at" << YAML::Value
+        << format_double(f.at) << YAML::Key << "kind" << YAML::Value
+        << std::string(kFaultKindNames[static_cast<std::size_t>(f.kind)]) << YAML::EndMap;
+  }
+  out << YAML::EndSeq;
 
   out << YAML::Key << "leader" << YAML::Value << YAML::BeginMap;
   emit_point(out, "start", s.leader.start, false);

@@ -75,6 +75,15 @@ nlohmann::ordered_json make_summary(const Scenario& s, const Simulation& sim, co
                      {"dropped_returns", per.dropped_returns},
                      {"tracks_confirmed", per.tracks_confirmed},
                      {"tracks_dropped", per.tracks_dropped}};
+  j["conditions"] = std::string(kConditionsNames[static_cast<std::size_t>(s.conditions)]);
+  const RadioTotals radio = sim.radio_totals();
+  j["radio"] = {{"broadcasts", radio.broadcasts},
+                {"in_range", radio.in_range},
+                {"received", radio.received},
+                {"lost", radio.lost}};
+  const FaultTotals& f = sim.fault_totals();
+  j["faults"] = {{"applied", f.applied}, {"radio", f.radio}, {"sensor", f.sensor}, {"stop", f.stop}};
+  j["uavs_lost"] = f.stop;
   return j;
 }
 

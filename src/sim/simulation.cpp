@@ -61,7 +61,10 @@ Simulation::Simulation(const Scenario& scenario, int threads)
              scenario.sensor.mesh_tolerance),
       sensor_(scenario.sensor),
       perception_(uavs_.size(), Perception(scenario.sensor)),
-      grid_(scenario.swarm.comm_range),
+      grid_(scenario.radio.range),
+      radio_(scenario.radio, scenario.dt, scenario.seed, uavs_.size()),
+      gnss_model_(scenario.gnss, scenario.dt, scenario.seed),
+      wind_model_(scenario.wind, scenario.dt, scenario.seed),
       parallel_(std::make_unique<Parallel>(threads)) {
   ControllerContext context;
   context.uav_count = scenario.swarm.count;
@@ -72,8 +75,12 @@ Simulation::Simulation(const Scenario& scenario, int threads)
   const std::size_t n = uavs_.size();
   positions_.resize(n);
   estimates_.resize(n);
-  broadcasts_.resize(n);
-  heard_.resize(n);
+  rounds_.resize(static_cast<std::size_t>(radio_.delay_steps()) + 1);
+  for (RadioRound& r : rounds_) {
+    r.broadcasts.resize(n);
+    r.heard.resize(n);
+  }
+  radio_counts_.resize(n);
   next_.resize(n);
   next_modes_.resize(n);
   hits_.resize(n);
@@ -81,10 +88,72 @@ Simulation::Simulation(const Scenario& scenario, int threads)
   sensed_.resize(n);
   if (scenario.sensor.latency > 0.0 && scenario.sensor.type == SensorType::raycast)
     delays_.assign(n, ReadingDelay(scenario.sensor.latency, scenario.sensor.rate_hz));
-  for (std::size_t i = 0; i < n; ++i) positions_[i] = uavs_[i].position;
+  gnss_error_.resize(n);
+  gust_.resize(n);
+  believed_q_.resize(n);
+  believed_p_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    gnss_error_[i] = gnss_model_.initial_error(i);
+    gust_[i] = wind_model_.initial_gust(i);
+    believe(i, 0);
+  }
+  flying_.assign(n, 1);
+  radio_ok_.assign(n, 1);
+  sensor_ok_.assign(n, 1);
+  faults_ = scenario.faults;
+  std::stable_sort(faults_.begin(), faults_.end(), [](const FaultSpec& a, const FaultSpec& b) { return a.at < b.at; });
+  apply_faults();
+  update_positions();
   world_.sync(0.0, positions_);
   communicate();
   evaluate();
+}
+
+void Simulation::believe(std::size_t i, std::uint64_t k) {
+  // The navigation solution: ground velocity (GNSS measures it, so it
+  // contains the wind, which controllers are never told separately).
+  const UavState& u = uavs_[i];
+  believed_q_[i] = u.position;
+  believed_p_[i] = velocity_vector(u);
+  if (wind_model_.active()) believed_p_[i] += wind_model_.wind(gust_[i]);
+  if (gnss_model_.active()) {
+    believed_q_[i] += gnss_error_[i];
+    believed_p_[i] += gnss_model_.velocity_error(i, k);
+  }
+}
+
+void Simulation::apply_faults() {
+  // A fault at time T acts from the first step at or after T, for good.
+  while (next_fault_ < faults_.size() && faults_[next_fault_].at <= time() + 1e-9) {
+    const FaultSpec& f = faults_[next_fault_++];
+    const auto i = static_cast<std::size_t>(f.uav);
+    ++faults_applied_.applied;
+    switch (f.kind) {
+      case FaultKind::radio:
+        faults_applied_.radio += radio_ok_[i];
+        radio_ok_[i] = 0;
+        any_radio_fault_ = true;
+        break;
+      case FaultKind::sensor:
+        faults_applied_.sensor += sensor_ok_[i];
+        sensor_ok_[i] = 0;
+        break;
+      case FaultKind::stop:
+        faults_applied_.stop += flying_[i];
+        flying_[i] = 0;
+        estimates_[i].clear();
+        any_stopped_ = true;
+        break;
+    }
+  }
+}
+
+void Simulation::update_positions() {
+  // A stopped UAV's body is parked far below the flight, apart from the other
+  // parked ones, so it touches nothing; the radio and metrics skip it by id.
+  const double spacing = 4.0 * scenario_.vehicle.body_radius + 1.0;
+  for (std::size_t i = 0; i < uavs_.size(); ++i)
+    positions_[i] = flying_[i] ? uavs_[i].position : Vec3(spacing * static_cast<double>(i), 0.0, -1.0e6);
 }
 
 Simulation::~Simulation() = default;
@@ -106,15 +175,28 @@ void Simulation::sense() {
   const bool oracle = scenario_.sensor.type == SensorType::oracle;
   const bool delayed = !delays_.empty();
   parallel_->for_each(uavs_.size(), [&](std::size_t i, Scratch& s) {
+    if (!flying_[i]) return;
     const UavState& u = uavs_[i];
+    const Vec3& believed = believed_q_[i];
     Perception& perception = perception_[i];
     if (due && oracle) {
       oracle_estimates(scenario_.obstacles, t, u.position, scenario_.sensor.range, s.truth);
+      if (!sensor_ok_[i]) s.truth.clear();
       perception.update_from_truth(t, s.truth);
       ++sensed_[i].readings;
     } else if (due) {
-      const ScanKey key{scenario_.seed, i, static_cast<std::uint64_t>(step_)};
-      const ScanCounts c = sensor_.scan(world_, u.position, u.psi, t, key, s.candidates, s.reading);
+      ScanCounts c;
+      if (sensor_ok_[i]) {
+        const ScanKey key{scenario_.seed, i, static_cast<std::uint64_t>(step_)};
+        c = sensor_.scan(world_, u.position, u.psi, t, key, s.candidates, s.reading);
+      } else {  // a failed sensor still delivers scans, with no returns
+        s.reading.time = t;
+        s.reading.heading = u.psi;
+        s.reading.ranges.assign(sensor_.fan().size(), kNoReturn);
+      }
+      // Rays leave from the true position; perception reads the hits from
+      // where the UAV believes it is.
+      s.reading.origin = believed;
       sensed_[i].returns += c.returns;
       sensed_[i].dropped_returns += c.dropped;
       if (static_cast<int>(i) == watched_uav_) watched_reading_ = s.reading;
@@ -132,7 +214,7 @@ void Simulation::sense() {
         delays_[i].pop();
       }
     }
-    perception.estimates_at(t, u.position, estimates_[i]);
+    perception.estimates_at(t, believed, estimates_[i]);
   });
 }
 
@@ -148,19 +230,60 @@ PerceptionTotals Simulation::perception_totals() const {
   return total;
 }
 
+RadioTotals Simulation::radio_totals() const {
+  RadioTotals total;
+  for (const RadioTotals& c : radio_counts_) {
+    total.broadcasts += c.broadcasts;
+    total.in_range += c.in_range;
+    total.received += c.received;
+    total.lost += c.lost;
+  }
+  return total;
+}
+
 void Simulation::communicate() {
-  // Broadcasts of the state just reached; they are what every UAV decides
-  // from at the next step. The same neighbour query gives the metrics'
-  // nearest-neighbour distances, so the grid is searched once per step.
+  // Broadcasts of the state just reached (as each UAV believes it); they are
+  // what every UAV decides from at the next step. The same neighbour query
+  // (true positions) gives the metrics' nearest-neighbour distances, so the
+  // grid is searched once per step.
   grid_.build(positions_);
+  const std::int64_t k = step_;
+  RadioRound& round = round_at(k);
+  round.step = k;
+  round.sent = radio_.sends_at(k);
+  const bool ideal = radio_.ideal();
   parallel_->for_each(uavs_.size(), [&](std::size_t i, Scratch&) {
-    const UavState& u = uavs_[i];
-    broadcasts_[i] = {static_cast<int>(i), u.position, velocity_vector(u), modes_[i]};
-    std::vector<int>& heard = heard_[i];
-    grid_.query(static_cast<int>(i), scenario_.swarm.comm_range, heard);
+    round.broadcasts[i] = {static_cast<int>(i), believed_q_[i], believed_p_[i], modes_[i]};
+    std::vector<int>& heard = round.heard[i];
+    if (!flying_[i]) {
+      heard.clear();
+      nearest_[i] = std::numeric_limits<double>::infinity();
+      return;
+    }
+    grid_.query(static_cast<int>(i), scenario_.radio.range, heard);
+    if (any_stopped_) std::erase_if(heard, [&](int j) { return !flying_[static_cast<std::size_t>(j)]; });
     double nearest2 = std::numeric_limits<double>::infinity();
     for (int j : heard) nearest2 = std::min(nearest2, (positions_[static_cast<std::size_t>(j)] - positions_[i]).squaredNorm());
     nearest_[i] = std::sqrt(nearest2);
+    // Who could hear whom: a silent radio neither sends nor receives.
+    if (!round.sent || !radio_ok_[i]) heard.clear();
+    else if (any_radio_fault_) std::erase_if(heard, [&](int j) { return !radio_ok_[static_cast<std::size_t>(j)]; });
+    RadioTotals& counts = radio_counts_[i];
+    if (round.sent && radio_ok_[i]) ++counts.broadcasts;
+    if (ideal) {
+      counts.in_range += static_cast<std::int64_t>(heard.size());
+      counts.received += static_cast<std::int64_t>(heard.size());
+    }
+  });
+  if (ideal) return;
+  // Delivery reads every sender's slot of the round, so it runs after the round is written.
+  const std::int64_t from = k - radio_.delay_steps();
+  parallel_->for_each(uavs_.size(), [&](std::size_t i, Scratch&) {
+    if (from >= 0 && flying_[i] && radio_ok_[i]) {
+      const RadioRound& r = round_at(from);
+      if (r.step == from && r.sent) radio_.receive(static_cast<int>(i), from, r.heard[i], r.broadcasts, radio_counts_[i]);
+    }
+    radio_.forget(static_cast<int>(i), k);
   });
 }
 
@@ -170,11 +293,22 @@ void Simulation::decide_and_integrate() {
   std::vector<std::uint8_t> bad_command(uavs_.size(), 0);
   parallel_->for_each(uavs_.size(), [&](std::size_t i, Scratch& s) {
     const UavState& u = uavs_[i];
-    s.inbox.clear();
-    for (int j : heard_[i]) s.inbox.push_back(broadcasts_[static_cast<std::size_t>(j)]);
+    if (!flying_[i]) {  // frozen where it stopped
+      next_[i] = u;
+      next_modes_[i] = modes_[i];
+      hits_[i] = {};
+      return;
+    }
+    if (radio_.ideal()) {
+      s.inbox.clear();
+      const RadioRound& r = rounds_[0];
+      for (int j : r.heard[i]) s.inbox.push_back(r.broadcasts[static_cast<std::size_t>(j)]);
+    } else {
+      radio_.inbox(static_cast<int>(i), step_, s.inbox);
+    }
     DecisionInput in;
     in.t = t;
-    in.self = {static_cast<int>(i), u.position, velocity_vector(u), u.V, u.psi, u.hdot};
+    in.self = {static_cast<int>(i), believed_q_[i], believed_p_[i], u.V, u.psi, u.hdot};
     in.neighbours = s.inbox;
     in.obstacles = estimates_[i];
     in.leader = leader;
@@ -183,9 +317,20 @@ void Simulation::decide_and_integrate() {
       bad_command[i] = 1;
       return;
     }
-    const AutopilotCommand c = solve_instruction(u, d.u, scenario_.vehicle);
-    next_[i] = integrate(u, c, scenario_.vehicle, scenario_.dt, &hits_[i]);
+    // The autopilot holds the altitude the UAV believes; the world moves the truth.
+    UavState navigation = u;
+    navigation.position = believed_q_[i];
+    const AutopilotCommand c = solve_instruction(navigation, d.u, scenario_.vehicle);
+    UavState& n = next_[i];
+    n = integrate(u, c, scenario_.vehicle, scenario_.dt, &hits_[i]);
     next_modes_[i] = d.mode;
+    // Each UAV advances its own condition states, keyed by the step they reach.
+    const auto k1 = static_cast<std::uint64_t>(step_ + 1);
+    if (wind_model_.active()) {
+      n.position += scenario_.dt * wind_model_.wind(gust_[i]);  // ground = air + wind
+      gust_[i] = wind_model_.next_gust(gust_[i], i, k1);
+    }
+    if (gnss_model_.active()) gnss_error_[i] = gnss_model_.next_error(gnss_error_[i], i, k1);
   });
   // Faults are reported for the lowest UAV id, whatever the thread timing.
   for (std::size_t i = 0; i < uavs_.size(); ++i) {
@@ -201,6 +346,7 @@ void Simulation::decide_and_integrate() {
   }
   uavs_.swap(next_);
   modes_.swap(next_modes_);
+  parallel_->for_each(uavs_.size(), [&](std::size_t i, Scratch&) { believe(i, static_cast<std::uint64_t>(step_ + 1)); });
 }
 
 void Simulation::evaluate() {
@@ -209,6 +355,21 @@ void Simulation::evaluate() {
   in.t = time();
   in.uavs = uavs_;
   in.modes = modes_;
+  if (any_stopped_) {  // the metrics are of the UAVs still flying
+    flying_uavs_.clear();
+    flying_modes_.clear();
+    for (std::size_t i = 0; i < uavs_.size(); ++i) {
+      if (!flying_[i]) continue;
+      flying_uavs_.push_back(uavs_[i]);
+      flying_modes_.push_back(modes_[i]);
+    }
+    if (flying_uavs_.empty()) {  // nobody left: the last metrics stand
+      metrics_.t = time();
+      return;
+    }
+    in.uavs = flying_uavs_;
+    in.modes = flying_modes_;
+  }
   in.leader_position = leader_.reference().q;
   in.obstacles = scenario_.obstacles;
   in.contacts = &contacts_;
@@ -225,7 +386,8 @@ void Simulation::step() {
     throw SimulationFault("non-finite virtual leader position or velocity at t = " + format_double(time() + scenario_.dt) +
                           " s (check leader.velocity)");
   ++step_;
-  for (std::size_t i = 0; i < uavs_.size(); ++i) positions_[i] = uavs_[i].position;
+  apply_faults();
+  update_positions();
   world_.sync(time(), positions_);
   communicate();
   evaluate();

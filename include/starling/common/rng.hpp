@@ -64,6 +64,10 @@ namespace rng_stream {
 inline constexpr std::uint64_t kInitialState = 1;
 inline constexpr std::uint64_t kRangeNoise = 2;
 inline constexpr std::uint64_t kRayDropout = 3;
+inline constexpr std::uint64_t kGnssPosition = 4;
+inline constexpr std::uint64_t kGnssVelocity = 5;
+inline constexpr std::uint64_t kRadioLoss = 6;
+inline constexpr std::uint64_t kWindGust = 7;
 }  // namespace rng_stream
 
 }  // namespace starling

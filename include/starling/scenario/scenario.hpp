@@ -10,6 +10,7 @@
 #include "starling/config/param_visitor.hpp"
 #include "starling/control/controller_params.hpp"
 #include "starling/leader/leader_config.hpp"
+#include "starling/scenario/conditions.hpp"
 #include "starling/sensing/sensor_config.hpp"
 #include "starling/vehicle/vehicle_params.hpp"
 #include "starling/world/obstacle_spec.hpp"
@@ -37,7 +38,6 @@ struct SwarmInit {
 
 struct SwarmConfig {
   int count = 50;
-  double comm_range = 15.0;  ///< m, radio range: neighbours' broadcasts arrive within it (3-D distance)
   SwarmInit init;
 };
 
@@ -54,12 +54,21 @@ struct Scenario {
   VehicleParams vehicle;
   ControllerConfig controller;
   SensorConfig sensor;
+  ConditionsPreset conditions = ConditionsPreset::ideal;  ///< the preset the sections were read over
+  GnssConfig gnss;
+  RadioConfig radio;
+  WindConfig wind;
+  std::vector<FaultSpec> faults;  ///< in file order
   LeaderConfig leader;
   std::vector<ObstacleSpec> obstacles;
 
   /// Number of integration steps: duration / dt, exact by validation.
   std::int64_t step_count() const;
 };
+
+/// Sets the defaults of the sensor, gnss, radio and wind sections to a preset
+/// (docs/SCENARIOS.md, conditions); ideal leaves them as they are.
+void apply_conditions_preset(ConditionsPreset preset, Scenario& scenario);
 
 /// Documented limits (docs/SCENARIOS.md, "Limits").
 inline constexpr int kMaxSwarmCount = 100000;

@@ -22,6 +22,9 @@
 #include "starling/sensing/range_sensor.hpp"
 #include "starling/sensing/reading_delay.hpp"
 #include "starling/sim/neighbour_grid.hpp"
+#include "starling/sim/radio.hpp"
+#include "starling/vehicle/gnss.hpp"
+#include "starling/vehicle/wind.hpp"
 #include "starling/vehicle/fixed_wing.hpp"
 #include "starling/world/collision_world.hpp"
 
@@ -34,6 +37,14 @@ struct PerceptionTotals {
   std::int64_t dropped_returns = 0;   ///< rays that struck a surface but were lost to dropout
   std::int64_t tracks_confirmed = 0;  ///< tracks reported after M of N
   std::int64_t tracks_dropped = 0;    ///< reported tracks deleted (K misses, out of range or memory)
+};
+
+/// UAV faults applied so far (summary.json, "faults").
+struct FaultTotals {
+  int applied = 0;  ///< fault entries whose time has come
+  int radio = 0;
+  int sensor = 0;
+  int stop = 0;     ///< UAVs that left the flight
 };
 
 /// Counts of limit activations over the run (diagnostics in summary.json).
@@ -68,6 +79,15 @@ class Simulation {
   const LimitCounts& limit_counts() const { return limits_; }
   /// Summed over UAVs in id order.
   PerceptionTotals perception_totals() const;
+  RadioTotals radio_totals() const;
+  const FaultTotals& fault_totals() const { return faults_applied_; }
+  /// Per UAV: 0 once a `stop` fault took it out of the flight (it is then
+  /// frozen in uavs(), out of the world, the radio and the metrics).
+  std::span<const std::uint8_t> flying() const { return flying_; }
+  /// What UAV i believes its position is (the truth without GNSS error).
+  const Vec3& believed_position(int uav) const { return believed_q_[static_cast<std::size_t>(uav)]; }
+  /// The wind UAV i feels now (m/s, ground = air + wind).
+  Vec3 wind(int uav) const { return wind_model_.wind(gust_[static_cast<std::size_t>(uav)]); }
 
   /// Keeps the last scan of one UAV (for the renderer's overlay).
   void watch_rays(int uav) { watched_uav_ = uav; }
@@ -78,6 +98,9 @@ class Simulation {
 
  private:
   bool sensor_due(std::int64_t k) const;
+  void apply_faults();
+  void believe(std::size_t i, std::uint64_t step);
+  void update_positions();
   void sense();
   void communicate();
   void decide_and_integrate();
@@ -101,9 +124,35 @@ class Simulation {
   std::vector<std::vector<ObstacleEstimate>> estimates_;
   // The radio: one broadcast per UAV, and per receiver the ids it heard
   // (ascending). Receivers index the shared table instead of holding copies:
-  // in a dense 10,000-UAV flock the copies took ~800 MB.
-  std::vector<NeighbourBroadcast> broadcasts_;
-  std::vector<std::vector<int>> heard_;
+  // in a dense 10,000-UAV flock the copies took ~800 MB. With a delay the
+  // tables of the last delay_steps rounds are kept (a ring); only the
+  // imperfect radio copies states, into its receivers' memories (Radio).
+  struct RadioRound {
+    std::int64_t step = -1;
+    bool sent = false;
+    std::vector<NeighbourBroadcast> broadcasts;
+    std::vector<std::vector<int>> heard;
+  };
+  std::vector<RadioRound> rounds_;
+  Radio radio_;
+  std::vector<RadioTotals> radio_counts_;  ///< per receiver (broadcasts: per sender)
+  RadioRound& round_at(std::int64_t k) { return rounds_[static_cast<std::size_t>(k) % rounds_.size()]; }
+
+  // Flight conditions: own-state estimate, wind, faults (docs/MODEL.md).
+  GnssModel gnss_model_;
+  WindModel wind_model_;
+  std::vector<Vec3> gnss_error_;  ///< m, per UAV, the current position error
+  std::vector<Vec3> gust_;        ///< m/s, per UAV, the current gust
+  std::vector<Vec3> believed_q_;  ///< m, per UAV, navigation solution: position
+  std::vector<Vec3> believed_p_;  ///< m/s, per UAV, navigation solution: ground velocity
+  std::vector<FaultSpec> faults_;  ///< by time, then file order
+  std::size_t next_fault_ = 0;
+  FaultTotals faults_applied_;
+  std::vector<std::uint8_t> flying_, radio_ok_, sensor_ok_;
+  bool any_stopped_ = false;
+  bool any_radio_fault_ = false;
+  std::vector<UavState> flying_uavs_;  ///< metrics input once a UAV stopped
+  std::vector<Mode> flying_modes_;
   std::vector<UavState> next_;
   std::vector<Mode> next_modes_;
   std::vector<LimitHits> hits_;

@@ -1,0 +1,7 @@
+name: bad
+duration: 2.0
+leader: {start: [0, 0, 0], velocity: [6, 6, 4]}
+swarm:
+  count: 5
+faults:
+  - {uav: 1, at: 2.5, kind: radio}
