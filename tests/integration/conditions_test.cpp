@@ -49,7 +49,7 @@ TEST(Conditions, EachKeyAloneChangesARun) {
   const std::uint64_t ideal = state_hash(dense(), 1);
   const std::vector<std::string> keys = {
       "gnss.position_noise=1", "gnss.velocity_noise=0.2", "radio.range=10", "radio.loss=0.2", "radio.delay=0.1",
-      "radio.rate_hz=10", "radio.timeout=2", "wind.mean=[2, 0, 0]", "wind.turbulence=1",
+      "radio.rate_hz=10", "wind.mean=[2, 0, 0]", "wind.turbulence=1",
       "faults=[{uav: 3, at: 2, kind: stop}]", "faults=[{uav: 3, at: 0, kind: radio}]",
       "faults=[{uav: 0, at: 0, kind: sensor}]", "conditions=realistic"};
   for (const std::string& key : keys) EXPECT_NE(state_hash(dense({key}), 1), ideal) << key;
@@ -57,6 +57,8 @@ TEST(Conditions, EachKeyAloneChangesARun) {
   EXPECT_NE(state_hash(dense({"gnss.position_noise=1", "gnss.position_correlation_time=5"}), 1),
             state_hash(dense({"gnss.position_noise=1"}), 1));
   EXPECT_NE(state_hash(dense({"wind.turbulence=1", "wind.gust_time=0.5"}), 1), state_hash(dense({"wind.turbulence=1"}), 1));
+  // The timeout matters once neighbours leave range: remembered, they are dead-reckoned.
+  EXPECT_NE(state_hash(dense({"radio.range=6", "radio.timeout=2"}), 1), state_hash(dense({"radio.range=6"}), 1));
 }
 
 TEST(Conditions, ExplicitIdealValuesAreTheIdealRun) {
