@@ -12,8 +12,10 @@ void apply_conditions_preset(ConditionsPreset preset, Scenario& s) {
   s.sensor.range_noise = 0.03;
   s.sensor.dropout = 0.03;
   s.sensor.latency = 0.05;
-  // A single-frequency GNSS receiver: ~1.5 m per axis, correlated over a minute; 0.1 m/s velocity.
-  s.gnss.position_noise = 1.5;
+  // A single-frequency GNSS receiver: ~1.5 m per axis, correlated over a minute, most of it
+  // shared by receivers a few hundred metres apart; 0.1 m/s velocity.
+  s.gnss.common_noise = 1.5;
+  s.gnss.position_noise = 0.5;
   s.gnss.position_correlation_time = 60.0;
   s.gnss.velocity_noise = 0.1;
   // A 2.4 GHz mesh radio: 5 % loss, 50 ms latency, 10 Hz state broadcasts, 1 s timeout.

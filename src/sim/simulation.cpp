@@ -117,7 +117,7 @@ void Simulation::believe(std::size_t i, std::uint64_t k) {
   believed_p_[i] = velocity_vector(u);
   if (wind_model_.active()) believed_p_[i] += wind_model_.wind(gust_[i]);
   if (gnss_model_.active()) {
-    believed_q_[i] += gnss_error_[i];
+    believed_q_[i] += gnss_error_[i].total();
     believed_p_[i] += gnss_model_.velocity_error(i, k);
   }
 }

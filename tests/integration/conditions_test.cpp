@@ -48,7 +48,7 @@ Scenario dense(const std::vector<std::string>& extra = {}) {
 TEST(Conditions, EachKeyAloneChangesARun) {
   const std::uint64_t ideal = state_hash(dense(), 1);
   const std::vector<std::string> keys = {
-      "gnss.position_noise=1", "gnss.velocity_noise=0.2", "radio.range=10", "radio.loss=0.2", "radio.delay=0.1",
+      "gnss.position_noise=1", "gnss.common_noise=1", "gnss.velocity_noise=0.2", "radio.range=10", "radio.loss=0.2", "radio.delay=0.1",
       "radio.rate_hz=10", "wind.mean=[2, 0, 0]", "wind.turbulence=1",
       "faults=[{uav: 3, at: 2, kind: stop}]", "faults=[{uav: 3, at: 0, kind: radio}]",
       "faults=[{uav: 0, at: 0, kind: sensor}]", "conditions=realistic"};

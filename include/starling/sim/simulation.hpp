@@ -141,7 +141,7 @@ class Simulation {
   // Flight conditions: own-state estimate, wind, faults (docs/MODEL.md).
   GnssModel gnss_model_;
   WindModel wind_model_;
-  std::vector<Vec3> gnss_error_;  ///< m, per UAV, the current position error
+  std::vector<GnssError> gnss_error_;  ///< m, per UAV, the current position error
   std::vector<Vec3> gust_;        ///< m/s, per UAV, the current gust
   std::vector<Vec3> believed_q_;  ///< m, per UAV, navigation solution: position
   std::vector<Vec3> believed_p_;  ///< m/s, per UAV, navigation solution: ground velocity

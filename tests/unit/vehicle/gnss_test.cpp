@@ -16,11 +16,11 @@ constexpr double kDt = 0.025;
 /// Position errors of `uavs` UAVs at steps 0 and `lag`, x axis.
 void errors_at(const GnssModel& m, int uavs, int lag, int warmup, std::vector<double>& a, std::vector<double>& b) {
   for (int i = 0; i < uavs; ++i) {
-    Vec3 e = m.initial_error(i);
+    GnssError e = m.initial_error(i);
     for (int k = 1; k <= warmup; ++k) e = m.next_error(e, i, k);
-    a.push_back(e.x());
+    a.push_back(e.total().x());
     for (int k = warmup + 1; k <= warmup + lag; ++k) e = m.next_error(e, i, k);
-    b.push_back(e.x());
+    b.push_back(e.total().x());
   }
 }
 
@@ -73,17 +73,36 @@ TEST(Gnss, DrawsDependOnlyOnSeedUavAndStep) {
   c.position_noise = 1.0;
   c.velocity_noise = 0.1;
   const GnssModel m(c, kDt, 3), same(c, kDt, 3), other(c, kDt, 4);
-  EXPECT_EQ(m.initial_error(5), same.initial_error(5));
-  EXPECT_EQ(m.next_error(Vec3(1, 2, 3), 5, 9), same.next_error(Vec3(1, 2, 3), 5, 9));
+  EXPECT_EQ(m.initial_error(5).total(), same.initial_error(5).total());
+  const GnssError e{Vec3(1, 2, 3), Vec3(0, 0, 0)};
+  EXPECT_EQ(m.next_error(e, 5, 9).total(), same.next_error(e, 5, 9).total());
   EXPECT_EQ(m.velocity_error(5, 9), same.velocity_error(5, 9));
-  EXPECT_NE(m.initial_error(5), other.initial_error(5));
+  EXPECT_NE(m.initial_error(5).total(), other.initial_error(5).total());
   EXPECT_NE(m.velocity_error(5, 9), m.velocity_error(6, 9));
+}
+
+TEST(Gnss, TheCommonPartIsSharedAndTheOwnPartIsNot) {
+  GnssConfig c;
+  c.position_noise = 0.5;
+  c.common_noise = 1.5;
+  c.position_correlation_time = 2.0;
+  const GnssModel m(c, kDt, 9);
+  // Two UAVs' errors differ by their own parts only: sd sqrt(2) * 0.5 per axis.
+  double d2 = 0;
+  const int n = 4000;
+  for (int i = 0; i < n; ++i) {
+    GnssError a = m.initial_error(2 * i), b = m.initial_error(2 * i + 1);
+    for (int k = 1; k <= 20; ++k) a = m.next_error(a, 2 * i, k), b = m.next_error(b, 2 * i + 1, k);
+    EXPECT_EQ(a.common, b.common);
+    d2 += (a.total() - b.total()).squaredNorm();
+  }
+  EXPECT_NEAR(std::sqrt(d2 / (3.0 * n)), std::sqrt(2.0) * 0.5, 0.02);
 }
 
 TEST(Gnss, OffByDefault) {
   const GnssModel m(GnssConfig{}, kDt, 1);
   EXPECT_FALSE(m.active());
-  EXPECT_EQ(m.initial_error(0), Vec3::Zero());
+  EXPECT_EQ(m.initial_error(0).total(), Vec3::Zero());
   EXPECT_EQ(m.velocity_error(0, 1), Vec3::Zero());
 }
 
