@@ -1,0 +1,13 @@
+# Robustness of both flocking controllers to real flight conditions
+# (docs/ROBUSTNESS.md): the paper's three experiments, ideal against the
+# realistic preset (docs/SCENARIOS.md, conditions), 30 seeds.
+#   starling sweep sweeps/robustness.yaml --out out/robustness --jobs 2
+# One factor at a time, from zero to beyond realistic: sweeps/robustness/*.yaml.
+base:
+  - ../scenarios/obstacle_dense.yaml
+  - ../scenarios/dynamic_threat.yaml
+  - ../scenarios/static_and_dynamic.yaml
+controllers: [starling, olfati_saber]
+seeds: 30
+grid:
+  conditions: [ideal, realistic]

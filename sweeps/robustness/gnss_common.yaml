@@ -1,0 +1,11 @@
+# Robustness, one factor: the GNSS position error shared by all UAVs, m per axis (docs/ROBUSTNESS.md).
+# Every other condition ideal; realistic value: 1.5 m.
+#   starling sweep sweeps/robustness/gnss_common.yaml --out out/robustness/gnss_common --jobs 2
+base:
+  - ../../scenarios/obstacle_dense.yaml
+  - ../../scenarios/dynamic_threat.yaml
+  - ../../scenarios/static_and_dynamic.yaml
+controllers: [starling, olfati_saber]
+seeds: 30
+grid:
+  gnss.common_noise: [0, 0.75, 1.5, 3, 6]

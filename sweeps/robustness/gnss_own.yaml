@@ -1,0 +1,11 @@
+# Robustness, one factor: each UAV's own GNSS position error, m per axis (docs/ROBUSTNESS.md).
+# Every other condition ideal; realistic value: 0.5 m.
+#   starling sweep sweeps/robustness/gnss_own.yaml --out out/robustness/gnss_own --jobs 2
+base:
+  - ../../scenarios/obstacle_dense.yaml
+  - ../../scenarios/dynamic_threat.yaml
+  - ../../scenarios/static_and_dynamic.yaml
+controllers: [starling, olfati_saber]
+seeds: 30
+grid:
+  gnss.position_noise: [0, 0.25, 0.5, 1, 2, 4]

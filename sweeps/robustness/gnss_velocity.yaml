@@ -1,0 +1,11 @@
+# Robustness, one factor: GNSS velocity noise, m/s per axis (docs/ROBUSTNESS.md).
+# Every other condition ideal; realistic value: 0.1 m/s.
+#   starling sweep sweeps/robustness/gnss_velocity.yaml --out out/robustness/gnss_velocity --jobs 2
+base:
+  - ../../scenarios/obstacle_dense.yaml
+  - ../../scenarios/dynamic_threat.yaml
+  - ../../scenarios/static_and_dynamic.yaml
+controllers: [starling, olfati_saber]
+seeds: 30
+grid:
+  gnss.velocity_noise: [0, 0.05, 0.1, 0.2, 0.5, 1]

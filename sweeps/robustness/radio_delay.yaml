@@ -1,0 +1,11 @@
+# Robustness, one factor: radio delay, s (docs/ROBUSTNESS.md).
+# Every other condition ideal; realistic value: 0.05 s.
+#   starling sweep sweeps/robustness/radio_delay.yaml --out out/robustness/radio_delay --jobs 2
+base:
+  - ../../scenarios/obstacle_dense.yaml
+  - ../../scenarios/dynamic_threat.yaml
+  - ../../scenarios/static_and_dynamic.yaml
+controllers: [starling, olfati_saber]
+seeds: 30
+grid:
+  radio.delay: [0, 0.05, 0.1, 0.2, 0.5, 1]

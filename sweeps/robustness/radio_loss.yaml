@@ -1,0 +1,11 @@
+# Robustness, one factor: radio loss probability per broadcast and receiver (docs/ROBUSTNESS.md).
+# Every other condition ideal; realistic value: 0.05.
+#   starling sweep sweeps/robustness/radio_loss.yaml --out out/robustness/radio_loss --jobs 2
+base:
+  - ../../scenarios/obstacle_dense.yaml
+  - ../../scenarios/dynamic_threat.yaml
+  - ../../scenarios/static_and_dynamic.yaml
+controllers: [starling, olfati_saber]
+seeds: 30
+grid:
+  radio.loss: [0, 0.05, 0.1, 0.2, 0.4, 0.6, 0.8]

@@ -1,0 +1,11 @@
+# Robustness, one factor: broadcast rate, Hz (0: every step, 40 Hz) (docs/ROBUSTNESS.md).
+# Every other condition ideal; realistic value: 10 Hz.
+#   starling sweep sweeps/robustness/radio_rate.yaml --out out/robustness/radio_rate --jobs 2
+base:
+  - ../../scenarios/obstacle_dense.yaml
+  - ../../scenarios/dynamic_threat.yaml
+  - ../../scenarios/static_and_dynamic.yaml
+controllers: [starling, olfati_saber]
+seeds: 30
+grid:
+  radio.rate_hz: [0, 20, 10, 5, 2, 1]

@@ -1,0 +1,11 @@
+# Robustness, one factor: lidar ray dropout probability (docs/ROBUSTNESS.md).
+# Every other condition ideal; realistic value: 0.03.
+#   starling sweep sweeps/robustness/sensor_dropout.yaml --out out/robustness/sensor_dropout --jobs 2
+base:
+  - ../../scenarios/obstacle_dense.yaml
+  - ../../scenarios/dynamic_threat.yaml
+  - ../../scenarios/static_and_dynamic.yaml
+controllers: [starling, olfati_saber]
+seeds: 30
+grid:
+  sensor.dropout: [0, 0.03, 0.1, 0.3, 0.6]

@@ -1,0 +1,11 @@
+# Robustness, one factor: lidar reading latency, s (docs/ROBUSTNESS.md).
+# Every other condition ideal; realistic value: 0.05 s.
+#   starling sweep sweeps/robustness/sensor_latency.yaml --out out/robustness/sensor_latency --jobs 2
+base:
+  - ../../scenarios/obstacle_dense.yaml
+  - ../../scenarios/dynamic_threat.yaml
+  - ../../scenarios/static_and_dynamic.yaml
+controllers: [starling, olfati_saber]
+seeds: 30
+grid:
+  sensor.latency: [0, 0.05, 0.1, 0.2, 0.5]

@@ -1,0 +1,11 @@
+# Robustness, one factor: lidar range noise sd, m (docs/ROBUSTNESS.md).
+# Every other condition ideal; realistic value: 0.03 m.
+#   starling sweep sweeps/robustness/sensor_range_noise.yaml --out out/robustness/sensor_range_noise --jobs 2
+base:
+  - ../../scenarios/obstacle_dense.yaml
+  - ../../scenarios/dynamic_threat.yaml
+  - ../../scenarios/static_and_dynamic.yaml
+controllers: [starling, olfati_saber]
+seeds: 30
+grid:
+  sensor.range_noise: [0, 0.03, 0.1, 0.3, 1]

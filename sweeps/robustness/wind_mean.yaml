@@ -1,0 +1,12 @@
+# Robustness, one factor: mean wind along x, m/s (docs/ROBUSTNESS.md).
+# Every other condition ideal; realistic value: 1.5 m/s (and 1.5 m/s along y).
+#   starling sweep sweeps/robustness/wind_mean.yaml --out out/robustness/wind_mean --jobs 2
+base:
+  - ../../scenarios/obstacle_dense.yaml
+  - ../../scenarios/dynamic_threat.yaml
+  - ../../scenarios/static_and_dynamic.yaml
+controllers: [starling, olfati_saber]
+seeds: 30
+grid:
+  wind.mean.0: [0, 1.5, 3, 6, 10]
+set: {wind.mean: [0, 0, 0]}

@@ -1,0 +1,11 @@
+# Robustness, one factor: gust sd, m/s per axis (docs/ROBUSTNESS.md).
+# Every other condition ideal; realistic value: 0.5 m/s.
+#   starling sweep sweeps/robustness/wind_turbulence.yaml --out out/robustness/wind_turbulence --jobs 2
+base:
+  - ../../scenarios/obstacle_dense.yaml
+  - ../../scenarios/dynamic_threat.yaml
+  - ../../scenarios/static_and_dynamic.yaml
+controllers: [starling, olfati_saber]
+seeds: 30
+grid:
+  wind.turbulence: [0, 0.25, 0.5, 1, 2, 4]
