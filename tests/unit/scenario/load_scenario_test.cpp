@@ -56,6 +56,36 @@ TEST(ScenarioLoader, ResolvedYamlReadsBackIdentically) {
   EXPECT_EQ(b.obstacles[0].motion.to, a.obstacles[0].motion.to);
 }
 
+TEST(ScenarioLoader, ConditionsAreIdealByDefault) {
+  const Scenario s = parse_scenario(kMinimal, "minimal.yaml");
+  EXPECT_EQ(s.conditions, ConditionsPreset::ideal);
+  EXPECT_FALSE(s.gnss.active());
+  EXPECT_FALSE(s.wind.active());
+  EXPECT_DOUBLE_EQ(s.radio.range, 15.0);
+  EXPECT_DOUBLE_EQ(s.radio.loss, 0.0);
+  EXPECT_DOUBLE_EQ(s.sensor.dropout, 0.0);
+  EXPECT_TRUE(s.faults.empty());
+}
+
+TEST(ScenarioLoader, KeysInTheFileOverrideTheRealisticPreset) {
+  const std::string text = std::string(kMinimal) +
+                           "conditions: realistic\nsensor: {dropout: 0}\nradio: {loss: 0.2}\n"
+                           "faults: [{uav: 3, at: 0.5, kind: sensor}]\n";
+  const Scenario s = parse_scenario(text, "realistic.yaml");
+  EXPECT_EQ(s.conditions, ConditionsPreset::realistic);
+  EXPECT_DOUBLE_EQ(s.sensor.dropout, 0.0);      // the file's
+  EXPECT_DOUBLE_EQ(s.radio.loss, 0.2);          // the file's
+  EXPECT_DOUBLE_EQ(s.sensor.range_noise, 0.03); // the preset's
+  EXPECT_DOUBLE_EQ(s.radio.rate_hz, 10.0);
+  EXPECT_DOUBLE_EQ(s.gnss.common_noise, 1.5);
+  EXPECT_EQ(s.wind.mean, Vec3(1.5, 1.5, 0.0));
+  ASSERT_EQ(s.faults.size(), 1u);
+  EXPECT_EQ(s.faults[0].kind, FaultKind::sensor);
+  // The resolved file reproduces every value, preset or not.
+  const std::string yaml = scenario_to_yaml(s);
+  EXPECT_EQ(scenario_to_yaml(parse_scenario(yaml, "resolved.yaml")), yaml);
+}
+
 TEST(ScenarioLoader, OverridesReplaceValuesAndListEntries) {
   const Scenario s = test::shipped_scenario("dynamic_threat", {"swarm.count=7", "obstacles.0.radius=4.5", "seed=9"});
   EXPECT_EQ(s.swarm.count, 7);
