@@ -118,6 +118,25 @@ TEST(Conditions, GnssErrorOfTheFlockHasItsSd) {
   EXPECT_NEAR(std::sqrt(s2 / 1200.0), 2.0, 0.15);
 }
 
+TEST(Conditions, AUavFlyingWithoutCommandsDriftsByTheMeanWind) {
+  // leader_tracking with zero gains commands nothing: the UAV holds speed, heading and altitude.
+  const std::string text = R"(
+duration: 10
+swarm: {count: 1, init: {speed: [12, 12], climb_rate: [0, 0], heading: [0.3, 0.3]}}
+controller: {type: leader_tracking, c6: 0, c7: 0}
+leader: {start: [0, 0, 5], velocity: [10, 0, 0]}
+)";
+  Scenario still = parse_scenario(text, "still.yaml");
+  Scenario windy = parse_scenario(text, "windy.yaml", {{"wind.mean", "[3, -1, 0]"}});
+  Simulation a(still, 1), b(windy, 1);
+  while (a.step_index() < still.step_count()) a.step(), b.step();
+  const Vec3 drift = b.uavs()[0].position - a.uavs()[0].position;
+  EXPECT_NEAR(drift.x(), 30.0, 1e-6);
+  EXPECT_NEAR(drift.y(), -10.0, 1e-6);
+  EXPECT_NEAR(drift.z(), 0.0, 1e-6);
+  EXPECT_EQ(b.wind(0), Vec3(3, -1, 0));
+}
+
 TEST(Conditions, EachFaultKindIsHandledAndCounted) {
   for (const char* kind : {"radio", "sensor", "stop"}) {
     const auto out = scratch_dir(kind);
