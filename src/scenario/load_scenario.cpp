@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <optional>
 #include <sstream>
 
 #include "starling/common/number_format.hpp"
@@ -353,10 +354,16 @@ Scenario read_root(YAML::Node doc, const std::string& source, OverriddenPaths ov
   s.record_every = root.integer("record_every", 4, Bound::between(1, 1e9));
   s.safety_margin = root.number("safety_margin", 0.0, Bound::non_negative());
   s.virtual_zone_clearance = root.number("virtual_zone_clearance", 5.0, Bound::non_negative());
+  // The preset first: it sets the defaults the sections below read over.
+  s.conditions = static_cast<ConditionsPreset>(root.choice("conditions", kConditionsNames, 0));
+  apply_conditions_preset(s.conditions, s);
+  std::optional<double> legacy_comm_range;
   {
     YamlMap m = root.map_or_empty("swarm");
     s.swarm.count = m.integer("count", 50, Bound::between(1, kMaxSwarmCount));
-    s.swarm.comm_range = m.number("comm_range", 15.0, Bound::positive());
+    // The radio range before the radio section existed: still read, so that
+    // the scenario.yaml of older run directories loads (render, plot, compare).
+    if (m.has("comm_range")) legacy_comm_range = m.number("comm_range", std::nullopt, Bound::positive());
     YamlMap im = m.map_or_empty("init");
     YamlParamReader r(im);
     s.swarm.init.visit(r);
@@ -377,7 +384,43 @@ Scenario read_root(YAML::Node doc, const std::string& source, OverriddenPaths ov
     YamlMap m = root.map_or_empty("sensor");
     YamlParamReader r(m);
     s.sensor.visit(r);
+    // The velocity filter of the perception before tracking: read and ignored,
+    // so that older scenario files and run directories still load.
+    if (m.has("velocity_smoothing_s")) m.number("velocity_smoothing_s", std::nullopt, Bound::non_negative());
     m.finish();
+  }
+  {
+    YamlMap m = root.map_or_empty("gnss");
+    YamlParamReader r(m);
+    s.gnss.visit(r);
+    m.finish();
+  }
+  {
+    YamlMap m = root.map_or_empty("radio");
+    if (legacy_comm_range && m.has("range"))
+      m.fail("range", "expected either radio.range or the older swarm.comm_range, not both");
+    YamlParamReader r(m);
+    s.radio.visit(r);
+    m.finish();
+    if (legacy_comm_range) s.radio.range = *legacy_comm_range;
+  }
+  {
+    YamlMap m = root.map_or_empty("wind");
+    if (m.has("mean")) {
+      auto v = m.numbers("mean", 3);
+      s.wind.mean = {v[0], v[1], v[2]};
+    }
+    YamlParamReader r(m);
+    s.wind.visit(r);
+    m.finish();
+  }
+  for (auto& fm : root.list_of_maps("faults")) {
+    FaultSpec f;
+    f.uav = fm.integer("uav", std::nullopt, Bound::between(0, s.swarm.count - 1));
+    f.at = fm.number("at", std::nullopt, Bound::between(0.0, s.duration));
+    f.kind = static_cast<FaultKind>(fm.choice("kind", kFaultKindNames, std::nullopt));
+    fm.finish();
+    s.faults.push_back(f);
   }
   {
     YamlMap m = root.map("leader");
