@@ -82,7 +82,7 @@ TEST(View, RefusesABadRunDirectoryNamingTheFileAndLine) {
   }
   const auto r = run_cli({"view", run.string()});
   EXPECT_EQ(r.exit_code, 2) << r.output;
-  EXPECT_NE(r.output.find("trajectory.csv:5: 'north' is not a number"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("trajectory.csv:5: column \"x\": expected a number, found \"north\""), std::string::npos) << r.output;
   EXPECT_FALSE(std::filesystem::exists(run / "view.html"));
 
   std::filesystem::remove(run / "metrics.csv");
