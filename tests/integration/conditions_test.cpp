@@ -15,29 +15,12 @@
 namespace starling {
 namespace {
 
+using test::state_hash;
 using test::read_text;
 using test::run_cli;
 using test::scratch_dir;
 using test::source_path;
 
-std::uint64_t state_hash(const Scenario& s, int threads) {
-  Simulation sim(s, threads);
-  std::uint64_t h = 1469598103934665603ull;
-  auto mix = [&h](const void* p, std::size_t n) {
-    const auto* b = static_cast<const unsigned char*>(p);
-    for (std::size_t i = 0; i < n; ++i) h = (h ^ b[i]) * 1099511628211ull;
-  };
-  while (sim.step_index() < s.step_count()) {
-    sim.step();
-    for (const UavState& u : sim.uavs()) {
-      mix(u.position.data(), 3 * sizeof(double));
-      mix(&u.psi, sizeof u.psi);
-      mix(&u.V, sizeof u.V);
-    }
-    for (Mode m : sim.modes()) mix(&m, sizeof m);
-  }
-  return h;
-}
 
 Scenario dense(const std::vector<std::string>& extra = {}) {
   std::vector<std::string> o = {"duration=10", "swarm.count=24"};

@@ -13,6 +13,7 @@
 namespace starling {
 namespace {
 
+using test::state_hash;
 std::vector<std::string> shipped() {
   std::vector<std::string> names;
   for (const auto& e : std::filesystem::directory_iterator(test::source_path("scenarios")))
@@ -21,26 +22,6 @@ std::vector<std::string> shipped() {
   return names;
 }
 
-/// FNV-1a over the exact bytes of every UAV state at every step.
-std::uint64_t state_hash(const Scenario& s, int threads) {
-  Simulation sim(s, threads);
-  std::uint64_t h = 1469598103934665603ull;
-  auto mix = [&h](const void* p, std::size_t n) {
-    const auto* b = static_cast<const unsigned char*>(p);
-    for (std::size_t i = 0; i < n; ++i) h = (h ^ b[i]) * 1099511628211ull;
-  };
-  while (sim.step_index() < s.step_count()) {
-    sim.step();
-    for (const UavState& u : sim.uavs()) {
-      mix(u.position.data(), 3 * sizeof(double));
-      mix(&u.psi, sizeof u.psi);
-      mix(&u.V, sizeof u.V);
-      mix(&u.hdot, sizeof u.hdot);
-    }
-    for (Mode m : sim.modes()) mix(&m, sizeof m);
-  }
-  return h;
-}
 
 TEST(Determinism, EveryShippedScenarioIsIndependentOfTheThreadCount) {
   const auto names = shipped();

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "starling/scenario/load_scenario.hpp"
+#include "starling/sim/simulation.hpp"
 
 namespace starling::test {
 
@@ -93,6 +94,26 @@ std::string read_text(const std::filesystem::path& file) {
   std::ostringstream s;
   s << in.rdbuf();
   return s.str();
+}
+
+std::uint64_t state_hash(const Scenario& s, int threads) {
+  Simulation sim(s, threads);
+  std::uint64_t h = 1469598103934665603ull;
+  auto mix = [&h](const void* p, std::size_t n) {
+    const auto* b = static_cast<const unsigned char*>(p);
+    for (std::size_t i = 0; i < n; ++i) h = (h ^ b[i]) * 1099511628211ull;
+  };
+  while (sim.step_index() < s.step_count()) {
+    sim.step();
+    for (const UavState& u : sim.uavs()) {
+      mix(u.position.data(), 3 * sizeof(double));
+      mix(&u.psi, sizeof u.psi);
+      mix(&u.V, sizeof u.V);
+      mix(&u.hdot, sizeof u.hdot);
+    }
+    for (Mode m : sim.modes()) mix(&m, sizeof m);
+  }
+  return h;
 }
 
 }  // namespace starling::test

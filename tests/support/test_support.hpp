@@ -19,6 +19,9 @@ std::filesystem::path source_path(const std::string& relative);
 std::filesystem::path scratch_dir(const std::string& tag = "");
 /// Loads a shipped scenario with overrides given as "key=value" strings.
 Scenario shipped_scenario(const std::string& name, const std::vector<std::string>& overrides = {});
+/// Runs the scenario to its end on `threads` threads and returns an FNV-1a
+/// hash of the exact bytes of every UAV state and mode at every step.
+std::uint64_t state_hash(const Scenario& s, int threads);
 /// A static vertical cylinder of radius r at (x, y), spanning z in [-50, 400] like the paper's.
 ObstacleSpec tall_cylinder(double x, double y, double r);
 

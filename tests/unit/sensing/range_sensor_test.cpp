@@ -123,15 +123,23 @@ TEST_P(RayTargets, ElevatedRaysHitSpheresAndBoxesWhereGeometrySays) {
 namespace starling {
 namespace {
 
-/// A wall 8 m ahead facing the UAV, wide enough for every ray of a 1-degree,
-/// one-ring fan within +-60 degrees.
-CollisionWorld facing_wall(double tolerance = kDefaultRayMeshTolerance) {
-  ObstacleSpec wall;
-  wall.shape = ShapeType::box;
-  wall.center = {9, 0, 0};
-  wall.size = {2, 40, 40};
-  return CollisionWorld({wall}, 1, 0.5, 0.0, tolerance);
-}
+/// A UAV at the origin facing a wall 8 m ahead, wide enough for every ray of
+/// a 1-degree, one-ring fan within +-60 degrees.
+struct FacingWall {
+  static ObstacleSpec wall() {
+    ObstacleSpec w;
+    w.shape = ShapeType::box;
+    w.center = {9, 0, 0};
+    w.size = {2, 40, 40};
+    return w;
+  }
+  FacingWall() { world.sync(0.0, std::vector<Vec3>{Vec3::Zero()}); }
+  ScanCounts scan(const RangeSensor& sensor, const ScanKey& key, SensorReading& out) {
+    return sensor.scan(world, Vec3::Zero(), 0.0, 0.0, key, scratch, out);
+  }
+  CollisionWorld world{{wall()}, 1, 0.5, 0.0};
+  std::vector<int> scratch;
+};
 
 SensorConfig fine_ring() {
   SensorConfig cfg;
@@ -145,16 +153,13 @@ TEST(SensorImperfections, RangeNoiseHasTheConfiguredStandardDeviation) {
   const RangeSensor exact(cfg);
   cfg.range_noise = 0.1;
   const RangeSensor noisy(cfg);
-  CollisionWorld world = facing_wall();
-  const Vec3 p = Vec3::Zero();
-  world.sync(0.0, std::vector<Vec3>{p});
-  std::vector<int> scratch;
+  FacingWall scene;
   SensorReading truth, reading;
-  exact.scan(world, p, 0.0, 0.0, {}, scratch, truth);
+  scene.scan(exact, {}, truth);
   double sum = 0, sum2 = 0;
   std::int64_t n = 0;
   for (std::uint64_t step = 0; n < 100000; ++step) {
-    noisy.scan(world, p, 0.0, 0.0, {7, 0, step}, scratch, reading);
+    scene.scan(noisy, {7, 0, step}, reading);
     for (std::size_t r = 0; r < truth.ranges.size(); ++r) {
       if (!std::isfinite(truth.ranges[r]) || truth.ranges[r] > 12.0) continue;  // well inside the range: no clipping
       const double e = reading.ranges[r] - truth.ranges[r];
@@ -172,14 +177,11 @@ TEST(SensorImperfections, DropoutFractionFallsInItsBinomialInterval) {
   SensorConfig cfg = fine_ring();
   cfg.dropout = 0.3;
   const RangeSensor sensor(cfg);
-  CollisionWorld world = facing_wall();
-  const Vec3 p = Vec3::Zero();
-  world.sync(0.0, std::vector<Vec3>{p});
-  std::vector<int> scratch;
+  FacingWall scene;
   SensorReading reading;
   std::int64_t returns = 0, dropped = 0;
   for (std::uint64_t step = 0; returns + dropped < 100000; ++step) {
-    const ScanCounts c = sensor.scan(world, p, 0.0, 0.0, {7, 3, step}, scratch, reading);
+    const ScanCounts c = scene.scan(sensor, {7, 3, step}, reading);
     returns += c.returns;
     dropped += c.dropped;
     std::int64_t finite = 0;
@@ -196,14 +198,11 @@ TEST(SensorImperfections, DrawsDependOnSeedUavAndStepOnly) {
   cfg.range_noise = 0.05;
   cfg.dropout = 0.2;
   const RangeSensor sensor(cfg);
-  CollisionWorld world = facing_wall();
-  const Vec3 p = Vec3::Zero();
-  world.sync(0.0, std::vector<Vec3>{p});
-  std::vector<int> scratch;
+  FacingWall scene;
   SensorReading a, b, c;
-  sensor.scan(world, p, 0.0, 0.0, {5, 2, 40}, scratch, a);
-  sensor.scan(world, p, 0.0, 0.0, {5, 3, 40}, scratch, c);  // another UAV, same step
-  sensor.scan(world, p, 0.0, 0.0, {5, 2, 40}, scratch, b);  // the first key again, after other draws
+  scene.scan(sensor, {5, 2, 40}, a);
+  scene.scan(sensor, {5, 3, 40}, c);  // another UAV, same step
+  scene.scan(sensor, {5, 2, 40}, b);  // the first key again, after other draws
   EXPECT_EQ(a.ranges, b.ranges);
   EXPECT_NE(a.ranges, c.ranges);
 }
