@@ -1,5 +1,6 @@
 #include "starling/sensing/range_sensor.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "starling/common/rng.hpp"
