@@ -42,6 +42,12 @@ constexpr double kInitialSpeedSigma = 15.0;
 /// known yet still catches an obstacle that moved between readings.
 constexpr double kGateSlack = 1.0;
 
+/// Readings among the last n (n <= 32) in which the track was associated.
+int hits_in_last(std::uint32_t history, int n) {
+  const std::uint32_t mask = n >= 32 ? ~0u : (1u << n) - 1u;
+  return std::popcount(history & mask);
+}
+
 }  // namespace
 
 void Tracker::predict(Track& track, double t) const {
@@ -101,8 +107,7 @@ bool Tracker::expired(const Track& track, const SensorView& view) const {
   if (track.confirmed) return track.misses >= params_.delete_misses;
   // Tentative: dropped once M of N can no longer be reached.
   const int window = std::min(track.readings, params_.confirm_window);
-  const std::uint32_t mask = window >= 32 ? ~0u : (1u << window) - 1u;
-  const int missed = window - std::popcount(track.history & mask);
+  const int missed = window - hits_in_last(track.history, window);
   return missed > params_.confirm_window - params_.confirm_hits;
 }
 
@@ -167,8 +172,7 @@ void Tracker::update(const SensorView& view, std::span<const ClusterMeasurement>
   }
   for (Track& track : tracks_) {
     if (track.confirmed) continue;
-    const std::uint32_t mask = params_.confirm_window >= 32 ? ~0u : (1u << params_.confirm_window) - 1u;
-    if (std::popcount(track.history & mask) >= params_.confirm_hits) {
+    if (hits_in_last(track.history, params_.confirm_window) >= params_.confirm_hits) {
       track.confirmed = true;
       ++counts_.confirmed;
     }
