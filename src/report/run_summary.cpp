@@ -16,7 +16,8 @@ nlohmann::json read_run_summary(const std::filesystem::path& file) {
   nlohmann::json j;
   try {
     j = nlohmann::json::parse(text.str());
-  } catch (const nlohmann::json::parse_error& e) {
+  } catch (const nlohmann::json::exception& e) {
+    // parse_error and also out_of_range (a number too large for a double).
     throw InputError(file.string() + ": not valid JSON: " + e.what());
   }
   const auto require = [&](const char* key, auto check, const std::string& what) {

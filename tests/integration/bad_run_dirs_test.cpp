@@ -103,6 +103,13 @@ const std::vector<Case>& cases() {
        }},
       {"EmptyCsv", [](const fs::path& d) { write_text(d / "obstacles.csv", ""); },
        [](const fs::path& d) { return (d / "obstacles.csv").string() + ":1: empty file, expected a header line"; }},
+      {"OverflowingNumberInSummary",  // found by run_dir_reader_fuzz: nlohmann throws out_of_range, not parse_error
+       [](const fs::path& d) {
+         std::string s = read_text(d / "summary.json");
+         s.insert(s.find('{') + 1, "\"huge\": 1e99999,");
+         write_text(d / "summary.json", s);
+       },
+       [](const fs::path& d) { return (d / "summary.json").string() + ": not valid JSON"; }},
       {"EmptySummary", [](const fs::path& d) { write_text(d / "summary.json", ""); },
        [](const fs::path& d) { return (d / "summary.json").string() + ":1: empty file, expected a JSON object"; }},
   };
