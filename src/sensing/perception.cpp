@@ -30,8 +30,9 @@ void Perception::update(const RayFan& fan, const SensorReading& reading, Percept
   }
   const std::size_t n = fan.size();
   s.points.resize(n);
+  const double cp = std::cos(reading.heading), sp = std::sin(reading.heading);
   for (std::size_t r = 0; r < n; ++r)
-    if (std::isfinite(reading.ranges[r])) s.points[r] = reading.origin + reading.ranges[r] * fan.direction(r, reading.heading);
+    if (std::isfinite(reading.ranges[r])) s.points[r] = reading.origin + reading.ranges[r] * fan.direction(r, cp, sp);
   const int clusters = segment_scan(fan, reading.ranges, s.points, segmentation_, s.labels);
 
   // Per cluster, the ring(s) closest to horizontal among its hits: the

@@ -35,11 +35,15 @@ RayFan::RayFan(const SensorConfig& config) {
   }
 }
 
-Vec3 RayFan::direction(std::size_t r, double psi) const {
+Vec2 RayFan::horizontal_direction(std::size_t r, double cos_psi, double sin_psi) const {
   const Ray& d = rays_[r];
-  const double cp = std::cos(psi), sp = std::sin(psi);
-  const double hx = d.cos_az * cp - d.sin_az * sp, hy = d.sin_az * cp + d.cos_az * sp;
-  return {d.cos_el * hx, d.cos_el * hy, d.sin_el};
+  return {d.cos_az * cos_psi - d.sin_az * sin_psi, d.sin_az * cos_psi + d.cos_az * sin_psi};
+}
+
+Vec3 RayFan::direction(std::size_t r, double cos_psi, double sin_psi) const {
+  const Vec2 h = horizontal_direction(r, cos_psi, sin_psi);
+  const Ray& d = rays_[r];
+  return {d.cos_el * h.x(), d.cos_el * h.y(), d.sin_el};
 }
 
 }  // namespace starling

@@ -6,9 +6,13 @@
 namespace starling {
 
 double breakpoint_gap(const SegmentationParams& p, double ra, double rb, double step) {
+  return BreakpointGap(p, step)(ra, rb);
+}
+
+BreakpointGap::BreakpointGap(const SegmentationParams& p, double step)
+    : fixed_(p.fixed_gap), noise_(3.0 * p.range_noise), sin_step_(std::sin(step)) {
   // A fan coarser than the incidence would make the denominator vanish; 5 deg keeps it finite.
-  const double spare = std::max(p.incidence - step, 5.0 * kPi / 180.0);
-  return p.fixed_gap + std::min(ra, rb) * std::sin(step) / std::sin(spare) + 3.0 * p.range_noise;
+  sin_spare_ = std::sin(std::max(p.incidence - step, 5.0 * kPi / 180.0));
 }
 
 namespace {
@@ -37,19 +41,20 @@ int segment_scan(const RayFan& fan, std::span<const double> ranges, std::span<co
   labels.resize(static_cast<std::size_t>(n));
   for (int i = 0; i < n; ++i) labels[static_cast<std::size_t>(i)] = i;
   auto returned = [&](int i) { return std::isfinite(ranges[static_cast<std::size_t>(i)]); };
-  auto link = [&](int a, int b, double step) {
+  const BreakpointGap across(params, fan.azimuth_step()), along(params, fan.elevation_step());
+  auto link = [&](int a, int b, const BreakpointGap& gap) {
     if (!returned(a) || !returned(b)) return;
     const double ra = ranges[static_cast<std::size_t>(a)], rb = ranges[static_cast<std::size_t>(b)];
-    if ((points[static_cast<std::size_t>(a)] - points[static_cast<std::size_t>(b)]).norm() <= breakpoint_gap(params, ra, rb, step))
+    if ((points[static_cast<std::size_t>(a)] - points[static_cast<std::size_t>(b)]).norm() <= gap(ra, rb))
       join(labels, a, b);
   };
   for (int ring = 0; ring < rings; ++ring) {
     for (int c = 0; c < columns; ++c) {
       const int i = ring * columns + c;
       if (!returned(i)) continue;
-      if (c + 1 < columns) link(i, i + 1, fan.azimuth_step());
-      else if (fan.wraps() && columns > 1) link(i, ring * columns, fan.azimuth_step());
-      if (ring + 1 < rings) link(i, i + columns, fan.elevation_step());
+      if (c + 1 < columns) link(i, i + 1, across);
+      else if (fan.wraps() && columns > 1) link(i, ring * columns, across);
+      if (ring + 1 < rings) link(i, i + columns, along);
     }
   }
   // Roots are the lowest ray of each cluster: resolve every ray to its root,

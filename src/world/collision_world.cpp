@@ -78,6 +78,9 @@ struct CollisionWorld::Impl {
     const double reach = o.radius + 1e-6 * (1.0 + o.radius);  // slack for the tessellation's rounding
     return (c - s * d).squaredNorm() <= reach * reach;
   }
+  template <class RayOf>
+  double nearest_fraction(std::span<const int> candidates, RayOf ray_of, int& struck) const;
+
   btSphereShape uav_shape{0.5};
   struct Pending {
     btCollisionObject* object;
@@ -207,34 +210,40 @@ HorizontalBound CollisionWorld::horizontal_bound(int k) const {
   return {horizontal(impl_->centers[i]), r};
 }
 
-RayHit CollisionWorld::cast_ray(const Vec3& from, const Vec3& to, std::span<const int> candidates) const {
-  const Impl& w = *impl_;
-  const btVector3 a = to_bt(from), b = to_bt(to);
-  // Cull first: a ray that misses a candidate's bounding box (or, for round
-  // shapes, its bounding circle or sphere) cannot hit it. The survivors are
-  // cast nearest-entry first, and the walk stops at the first bound entered
-  // beyond the best hit so far.
+/// Nearest hit over the candidates of the ray ray_of(k) = (from, to), one per
+/// candidate. The rays share their horizontal path and length, so their entry
+/// fractions compare. Cull first: a ray that misses a candidate's bounding box
+/// (or, for round shapes, its bounding circle or sphere) cannot hit it. The
+/// survivors are cast nearest-entry first, and the walk stops at the first
+/// bound entered beyond the best hit so far. Returns the fraction (1: none).
+template <class RayOf>
+double CollisionWorld::Impl::nearest_fraction(std::span<const int> candidates, RayOf ray_of, int& struck) const {
+  const Impl& w = *this;
   thread_local std::vector<std::pair<double, int>> order;
   order.clear();
   for (int index : candidates) {
     const auto k = static_cast<std::size_t>(index);
+    const auto [from, to] = ray_of(k);
     btScalar param = 1.0;
     btVector3 normal;
-    if (!btRayAabb(a, b, w.aabb_min[k], w.aabb_max[k], param, normal)) continue;
+    if (!btRayAabb(to_bt(from), to_bt(to), w.aabb_min[k], w.aabb_max[k], param, normal)) continue;
     if (!w.may_hit(k, from, to)) continue;
     order.emplace_back(param, index);
   }
   std::sort(order.begin(), order.end());
-  btTransform from_tr, to_tr;
-  from_tr.setIdentity();
-  to_tr.setIdentity();
-  from_tr.setOrigin(a);
-  to_tr.setOrigin(b);
-  RayHit best;
   double best_fraction = 1.0;
+  struck = -1;
   for (const auto& [entry, index] : order) {
     if (entry > best_fraction) break;
-    const btCollisionObject* obj = w.obstacle_objects[static_cast<std::size_t>(index)].get();
+    const auto k = static_cast<std::size_t>(index);
+    const auto [from, to] = ray_of(k);
+    const btVector3 a = to_bt(from), b = to_bt(to);
+    btTransform from_tr, to_tr;
+    from_tr.setIdentity();
+    to_tr.setIdentity();
+    from_tr.setOrigin(a);
+    to_tr.setOrigin(b);
+    const btCollisionObject* obj = w.obstacle_objects[k].get();
     btCollisionWorld::ClosestRayResultCallback cb(a, b);
     // Only outward faces count, so a ray starting inside an obstacle sees
     // nothing, as with the exact convex shapes. Otherwise it hits the far
@@ -244,13 +253,49 @@ RayHit CollisionWorld::cast_ray(const Vec3& from, const Vec3& to, std::span<cons
                                     obj->getWorldTransform(), cb);
     if (cb.hasHit() && cb.m_closestHitFraction < best_fraction) {
       best_fraction = cb.m_closestHitFraction;
-      best.hit = true;
-      best.obstacle = index;
+      struck = index;
     }
   }
-  if (best.hit) {
-    best.point = from + best_fraction * (to - from);
-    best.distance = best_fraction * (to - from).norm();
+  return best_fraction;
+}
+
+RayHit CollisionWorld::cast_ray(const Vec3& from, const Vec3& to, std::span<const int> candidates) const {
+  RayHit best;
+  const double fraction =
+      impl_->nearest_fraction(candidates, [&](std::size_t) { return std::pair(from, to); }, best.obstacle);
+  if (best.obstacle >= 0) {
+    best.hit = true;
+    best.point = from + fraction * (to - from);
+    best.distance = fraction * (to - from).norm();
+  }
+  return best;
+}
+
+bool CollisionWorld::is_vertical_prism(int k) const {
+  return impl_->specs[static_cast<std::size_t>(k)].shape != ShapeType::sphere;
+}
+
+VerticalExtent CollisionWorld::vertical_extent(int k) const {
+  const auto i = static_cast<std::size_t>(k);
+  const double half = impl_->specs[i].half_extents().z();
+  return {impl_->centers[i].z() - half, impl_->centers[i].z() + half};
+}
+
+RayHit CollisionWorld::cast_footprint(const Vec2& from, const Vec2& dir, double reach,
+                                      std::span<const int> prisms) const {
+  const Impl& w = *impl_;
+  const Vec2 to = from + reach * dir;
+  RayHit best;
+  const double fraction = w.nearest_fraction(
+      prisms,
+      [&](std::size_t k) {
+        const double z = w.centers[k].z();
+        return std::pair(Vec3(from.x(), from.y(), z), Vec3(to.x(), to.y(), z));
+      },
+      best.obstacle);
+  if (best.obstacle >= 0) {
+    best.hit = true;
+    best.distance = fraction * reach;
   }
   return best;
 }

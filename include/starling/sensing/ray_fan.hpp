@@ -3,6 +3,7 @@
 // of equal elevation, columns of equal azimuth, fixed in the heading frame.
 // The range sensor casts it and perception reads it back, so both share it.
 
+#include <cmath>
 #include <cstddef>
 #include <vector>
 
@@ -31,7 +32,11 @@ class RayFan {
   double azimuth_step() const { return azimuth_step_; }      ///< rad between columns
   double elevation_step() const { return elevation_step_; }  ///< rad between rings (0 with one ring)
   /// Unit direction of ray r in the world frame at heading psi.
-  Vec3 direction(std::size_t r, double psi) const;
+  Vec3 direction(std::size_t r, double psi) const { return direction(r, std::cos(psi), std::sin(psi)); }
+  /// The same from the heading's cosine and sine, computed once per scan.
+  Vec3 direction(std::size_t r, double cos_psi, double sin_psi) const;
+  /// Unit horizontal direction of ray r's column in the world frame.
+  Vec2 horizontal_direction(std::size_t r, double cos_psi, double sin_psi) const;
 
  private:
   std::vector<Ray> rays_;

@@ -4,6 +4,7 @@
 // same column in the next ring) join when their hit points are closer than an
 // adaptive breakpoint gap. Nothing but ranges and the fan's geometry is used.
 
+#include <algorithm>
 #include <span>
 #include <vector>
 
@@ -22,6 +23,16 @@ struct SegmentationParams {
 /// apart, join: the adaptive breakpoint detector (Borges and Aldon 2004),
 /// fixed_gap + r_min sin(step) / sin(incidence - step) + 3 sigma.
 double breakpoint_gap(const SegmentationParams& p, double ra, double rb, double step);
+
+/// The same gap for one fixed step, with its sines computed once.
+class BreakpointGap {
+ public:
+  BreakpointGap(const SegmentationParams& p, double step);
+  double operator()(double ra, double rb) const { return fixed_ + std::min(ra, rb) * sin_step_ / sin_spare_ + noise_; }
+
+ private:
+  double fixed_, noise_, sin_step_, sin_spare_ = 1.0;
+};
 
 /// Labels each ray with its cluster (0, 1, ... in order of each cluster's
 /// first ray) or -1 for no return; returns the number of clusters.

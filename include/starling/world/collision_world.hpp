@@ -36,6 +36,10 @@ struct ContactReport {
 /// m, default chord error of the ray-target tessellation.
 inline constexpr double kDefaultRayMeshTolerance = 2e-4;
 
+struct VerticalExtent {
+  double bottom = 0.0, top = 0.0;  ///< m
+};
+
 struct HorizontalBound {
   Vec2 center = Vec2::Zero();  ///< m
   double radius = 0.0;         ///< m
@@ -65,6 +69,20 @@ class CollisionWorld {
   /// Nearest hit of the segment from -> to against the given obstacles only
   /// (Bullet's rayTestSingle per candidate). Thread-safe (read-only).
   RayHit cast_ray(const Vec3& from, const Vec3& to, std::span<const int> candidates) const;
+
+  /// Whether obstacle k is a vertical prism (cylinder, box): its side is
+  /// vertical everywhere, so where a ray meets the side depends only on the
+  /// ray's horizontal path, as long as the ray is between bottom and top there.
+  bool is_vertical_prism(int k) const;
+  /// Bottom and top of obstacle k at the synced time, m.
+  VerticalExtent vertical_extent(int k) const;
+
+  /// The first side of the given vertical prisms that the horizontal ray from
+  /// `from` along the unit direction `dir` crosses within `reach` (m), however
+  /// high or low the prisms are: each is cast (by Bullet, as cast_ray) at its
+  /// own mid-height. `distance` is horizontal; `point` is not set. The range
+  /// sensor casts one such ray per fan column instead of one per ring.
+  RayHit cast_footprint(const Vec2& from, const Vec2& dir, double reach, std::span<const int> prisms) const;
 
   /// Runs the broadphase and narrowphase and counts penetrating contacts.
   ContactReport check_contacts();
