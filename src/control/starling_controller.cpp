@@ -55,6 +55,14 @@ Decision StarlingController::decide(const DecisionInput& in, StarlingTerms& t) {
   if (!(t.gamma && p_.evader_excludes_alignment))
     t.f_nei -= p_.c4 * (t.beta ? t.f_vel : t.f_lof);
 
+  // Evasion first: near a zone the attraction summed over tens of
+  // neighbours can outweigh f_obs and pull the UAV in; an evader then keeps
+  // only the repulsion from neighbours closer than d.
+  if (t.gamma && p_.evasion_priority) {
+    t.f_nei = p_.c3 * position_force(self.q, in.neighbours, p_.R, p_.d, p_.position_form, p_.position_direction, true);
+    if (!p_.evader_excludes_alignment) t.f_nei -= p_.c4 * (t.beta ? t.f_vel : t.f_lof);
+  }
+
   t.f_neg = navigation_force(self.q, self.p, in.leader, p_.c6, p_.c7, t.gamma == 1);  // (23)
 
   Decision d;

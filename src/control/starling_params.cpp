@@ -29,8 +29,9 @@ void StarlingParams::apply_profile(std::string_view profile) {
     c5 = 1.0;
     evader_excludes_alignment = false;
     c_r_latch = false;
+    evasion_priority = false;
   } else {
-    assert(profile == "calibrated");
+    assert(profile == "calibrated" || profile == "safe");
     geometry = PredictionGeometry::virtual_zone;
     prediction = PredictionVelocity::relative_velocity;
     inside_policy = InsidePolicy::escape;
@@ -39,6 +40,13 @@ void StarlingParams::apply_profile(std::string_view profile) {
     c5 = 2.0;
     evader_excludes_alignment = true;
     c_r_latch = true;
+    evasion_priority = false;
+    if (profile == "safe") {
+      // docs/MODEL.md, "The safe profile": evasion outweighs the flock, and
+      // the turn to the tangent is commanded at the vehicle's turn limit.
+      evasion_priority = true;
+      c5 = 6.0;
+    }
   }
 }
 
@@ -89,6 +97,9 @@ void StarlingParams::visit(ParamVisitor& v) {
            "turn the own velocity (ground) or the velocity relative to the obstacle (obstacle) to the tangent");
   v.flag("evader_excludes_alignment", evader_excludes_alignment,
          "A12: while evading, the neighbour term is the position term only");
+  v.flag("evasion_priority", evasion_priority,
+         "safe profile: while evading, the position term keeps only the repulsion of neighbours closer than d, "
+         "so the attraction of the flock cannot outweigh f_obs");
   v.choice("zone_reference", zone_reference, kZoneReferenceNames,
            "Decision 3: virtual zone = estimated radius + obstacle_clearance (surface) or R_d (centre)");
 }

@@ -22,9 +22,10 @@ inline bool in_neighbour_set(const Vec3& qi, const Vec3& qj, double R) { return 
 
 /// f_pos of eq. (3): sum over the neighbours within R of g(r_ij) times n_ij
 /// (unit, A1 default) or times q_j - q_i (offset). A neighbour at the same
-/// position (r below 1e-9 m) has no direction and is skipped.
+/// position (r below 1e-9 m) has no direction and is skipped. With
+/// `repulsion_only`, only the neighbours closer than d (g < 0) count.
 Vec3 position_force(const Vec3& qi, std::span<const NeighbourBroadcast> neighbours, double R, double d,
-                    PositionForm form, PositionDirection direction);
+                    PositionForm form, PositionDirection direction, bool repulsion_only = false);
 
 /// f_vel of eq. (4): sum over the neighbours within R of p_i - p_j, divided by
 /// their number if `normalise` (A3). Zero without neighbours. m/s.

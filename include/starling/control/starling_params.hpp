@@ -7,7 +7,9 @@
 //              unambiguous, plus what is needed to run at all;
 //   calibrated (profile C, the default): G2 geometry, velocity-form evasion with
 //              c5 = 2, evaders drop alignment, c_r latched per obstacle, and the
-//              relative-velocity collision cone (Decision 5).
+//              relative-velocity collision cone (Decision 5);
+//   safe       calibrated, plus evasion_priority and c5 = 6 (docs/MODEL.md,
+//              "The safe profile").
 //
 // Individual keys override the preset (the loader applies the profile first).
 // Default-constructed parameters equal the calibrated profile.
@@ -107,11 +109,12 @@ struct StarlingParams final : ControllerParams {
   EvasionForm evasion_form = EvasionForm::velocity;
   EvasionFrame evasion_frame = EvasionFrame::obstacle;
   bool evader_excludes_alignment = true;      ///< A12
+  bool evasion_priority = false;              ///< safe profile: an evader keeps only the repulsion of the position term
   ZoneReference zone_reference = ZoneReference::surface;
 
   std::string_view type() const override { return "starling"; }
   std::unique_ptr<ControllerParams> clone() const override { return std::make_unique<StarlingParams>(*this); }
-  std::vector<std::string_view> profiles() const override { return {"calibrated", "literal"}; }
+  std::vector<std::string_view> profiles() const override { return {"calibrated", "literal", "safe"}; }
   void apply_profile(std::string_view profile) override;
   void visit(ParamVisitor& v) override;
   std::unique_ptr<Controller> make(const ControllerContext& context) const override;

@@ -1,5 +1,7 @@
 #include "starling/control/starling_controller.hpp"
 
+#include "starling/control/collective_pattern.hpp"
+
 #include <gtest/gtest.h>
 
 #include <vector>
@@ -131,6 +133,58 @@ TEST(StarlingController, EvasionSwitchesNavigationOffAndIsRecorded) {
   c.decide(in, t = {});
   EXPECT_EQ(t.gamma, 0);
   EXPECT_NEAR((t.f_neg - Vec3(-30, 0, 0)).norm(), 0.0, 1e-12);  // -c6 (q - q_L)
+}
+
+TEST(StarlingProfiles, SafeIsCalibratedWithEvasionPriorityAndTheTurnGain) {
+  StarlingParams calibrated, safe;
+  safe.apply_profile("safe");
+  EXPECT_TRUE(safe.evasion_priority);
+  EXPECT_FALSE(calibrated.evasion_priority);
+  EXPECT_DOUBLE_EQ(safe.c5, 6.0);
+  safe.evasion_priority = calibrated.evasion_priority;
+  safe.c5 = calibrated.c5;
+  // Nothing else differs: compare every key through a scenario's resolved YAML.
+  const char* base = "duration: 1\nleader: {start: [0, 0, 0], velocity: [6, 6, 4]}\n";
+  const Scenario a = parse_scenario(std::string(base) + "controller: {type: starling}\n", "a");
+  const Scenario b = parse_scenario(
+      std::string(base) + "controller: {type: starling, profile: safe, evasion_priority: false, c5: 2}\n", "a");
+  std::string ya = scenario_to_yaml(a), yb = scenario_to_yaml(b);
+  yb.replace(yb.find("profile: safe"), 13, "profile: calibrated");
+  EXPECT_EQ(ya, yb);
+}
+
+TEST(StarlingController, EvasionPriorityKeepsOnlyTheRepulsionOfTheFlock) {
+  // An evader with neighbours far beyond d (pure attraction, toward the
+  // obstacle's side) and one closer than d (repulsion).
+  StarlingParams p;
+  p.apply_profile("safe");
+  StarlingController c(p, context());
+  DecisionInput in;
+  in.self = uav(0, Vec3::Zero(), {8, 0, 0});
+  ObstacleEstimate o;
+  o.track_id = 0;
+  o.center = {20, 1};
+  o.radius = 10;
+  std::vector<ObstacleEstimate> obstacles = {o};
+  in.obstacles = obstacles;
+  std::vector<NeighbourBroadcast> n;
+  for (int j = 1; j <= 8; ++j) n.push_back({j, Vec3(2.0 * j, 12.0, 0.0), Vec3(8, 0, 0), Mode::collective});
+  n.push_back({9, Vec3(0.0, -2.0, 0.0), Vec3(8, 0, 0), Mode::collective});
+  in.neighbours = n;
+  StarlingTerms t;
+  const Decision d = c.decide(in, t);
+  ASSERT_EQ(t.gamma, 1);
+  // Only neighbour 9 (2 m away, g(2) < 0) pushes: along -(q_9 - q_0), i.e. +y.
+  const Vec3 repulsion = p.c3 * position_force(in.self.q, {&n.back(), 1}, p.R, p.d, p.position_form,
+                                               p.position_direction);
+  EXPECT_GT(repulsion.y(), 0.0);
+  EXPECT_NEAR((t.f_nei - repulsion).norm(), 0.0, 1e-12);
+  EXPECT_NEAR((d.u - t.f_obs - repulsion).norm(), 0.0, 1e-12);
+  // The calibrated profile feels the whole attraction of the eight.
+  StarlingController calibrated(StarlingParams{}, context());
+  StarlingTerms tc;
+  calibrated.decide(in, tc);
+  EXPECT_GT(tc.f_nei.y(), 1.0);
 }
 
 TEST(StarlingController, IdenticalVelocitiesAtSpacingDGiveNoNeighbourForce) {
