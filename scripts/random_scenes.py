@@ -1,0 +1,306 @@
+#!/usr/bin/env python3
+"""Random complex scenes for testing controllers on scenes nobody tuned them to.
+
+    python3 scripts/random_scenes.py generate --count 200 --seed 1 --out out/scenes
+    build/src/cli/starling sweep out/scenes/sweep_safe.yaml --out out/scenes/safe --jobs 2
+    build/src/cli/starling sweep out/scenes/sweep_calibrated.yaml --out out/scenes/calibrated --jobs 2
+    python3 scripts/random_scenes.py report out/scenes out/scenes/safe/runs.csv out/scenes/calibrated/runs.csv
+
+`generate` writes scene_NNN.yaml (docs/SCENARIOS.md), a catalogue scenes.csv (one row per
+scene: what was drawn, and the leader-path checks below) and two sweep files. Each scene
+draws, from its own seeded stream:
+  - a swarm of 10-200 UAVs (log-uniform), its initial box grown with the cube root of the count;
+  - a leader path: straight, turning (constant turn rate), climbing, or an expression path
+    of sines like the paper's third experiment; 6-10 m/s;
+  - 0.25, 0.5 or 1 obstacle per 20 m of path (density), placed along the path within
+    +-30 m of it, at least 15 m of path from the start: cylinders of radius 2-20 m (tall or
+    short), spheres of radius 2-12 m and boxes of 4-30 m edges at the path's altitude; a
+    fifth of them move (back and forth or at constant velocity, 2-10 m/s).
+The leader-path checks flag, and `report` lists apart, scenes whose leader itself makes
+safety impossible: the leader ends the run within 1 m of an obstacle surface (the swarm
+converges on a point it may not enter), or passes, outside both, between two obstacle surfaces
+whose distances from it add up to less than 2 m (a gap narrower than two UAV bodies).
+
+`report` prints a Markdown summary per (controller, profile): scenes fully safe (min safety
+1), the rule-of-three 95 % upper bound on the unsafe fraction when none failed, UAV-UAV
+contacts, and the unsafe scenes with what they contain. Python 3 standard library only.
+"""
+
+import argparse
+import csv
+import math
+import pathlib
+import random
+import sys
+
+SAMPLE_DT = 0.1  # s, leader-path sampling for placement and checks
+
+
+def leader_path(rng):
+    """(kind, velocity expressions, python velocity function of t)."""
+    speed = rng.uniform(6, 10)
+    heading = rng.uniform(0.1, 1.4)  # into the first quadrant, away from the initial box
+    kind = rng.choice(["straight", "turning", "climbing", "expression"])
+    if kind == "straight":
+        vx, vy, vh = speed * math.cos(heading), speed * math.sin(heading), rng.uniform(-0.5, 1.5)
+        return kind, [round(vx, 4), round(vy, 4), round(vh, 4)], lambda t: (vx, vy, vh)
+    if kind == "climbing":
+        vx, vy, vh = speed * math.cos(heading), speed * math.sin(heading), rng.uniform(2, 4)
+        return kind, [round(vx, 4), round(vy, 4), round(vh, 4)], lambda t: (vx, vy, vh)
+    if kind == "turning":
+        w = rng.choice([-1, 1]) * rng.uniform(0.02, 0.06)  # rad/s
+        s, h0, w = round(speed, 4), round(heading, 4), round(w, 4)
+        exprs = [f"{s}*cos({h0}+{w}*t)", f"{s}*sin({h0}+{w}*t)", 0]
+        return kind, exprs, lambda t: (s * math.cos(h0 + w * t), s * math.sin(h0 + w * t), 0.0)
+    a, b, c = round(speed, 4), round(rng.uniform(3, 6), 4), round(rng.uniform(0.5, 2), 4)
+    t1, t2, t3 = round(rng.uniform(12, 24), 3), round(rng.uniform(12, 24), 3), round(rng.uniform(4, 8), 3)
+    exprs = [f"{a}*cos(t/{t1})", f"{b}+{b}*sin(t/{t2})", f"{c}*sin(t/{t3})"]
+    return kind, exprs, lambda t: (a * math.cos(t / t1), b + b * math.sin(t / t2), c * math.sin(t / t3))
+
+
+def integrate(velocity, duration):
+    """Leader positions at t = 0, SAMPLE_DT, ... (midpoint rule)."""
+    p, out, t = [0.0, 0.0, 0.0], [(0.0, 0.0, 0.0)], 0.0
+    while t < duration - 1e-9:
+        v = velocity(t + 0.5 * SAMPLE_DT)
+        p = [p[k] + SAMPLE_DT * v[k] for k in range(3)]
+        t += SAMPLE_DT
+        out.append(tuple(p))
+    return out
+
+
+def centre_at(o, t):
+    """Obstacle centre (x, y, h) at time t for the motions the generator writes."""
+    c = list(o["center"]) + ([0.0] if len(o["center"]) == 2 else [])
+    m = o.get("motion")
+    if not m:
+        return c
+    if m["type"] == "constant_velocity":
+        v = list(m["velocity"]) + ([0.0] if len(m["velocity"]) == 2 else [])
+        return [c[k] + v[k] * t for k in range(3)]
+    to = list(m["to"]) + ([c[2]] if len(m["to"]) == 2 else [])
+    length = math.dist(c, to)
+    s = (m["speed"] * t) % (2 * length)
+    f = (s if s <= length else 2 * length - s) / length
+    return [c[k] + f * (to[k] - c[k]) for k in range(3)]
+
+
+def surface_distance(o, p, t):
+    """Distance from point p to obstacle o's surface (negative inside), at time t."""
+    c = centre_at(o, t)
+    if o["shape"] == "cylinder":
+        radial = math.hypot(p[0] - c[0], p[1] - c[1]) - o["radius"]
+        lo, hi = o["z"]
+        vertical = max(lo - p[2], p[2] - hi)
+        return max(radial, vertical) if radial < 0 or vertical < 0 else math.hypot(max(radial, 0), max(vertical, 0))
+    if o["shape"] == "sphere":
+        return math.dist(p, c) - o["radius"]
+    d = [abs(p[k] - c[k]) - 0.5 * o["size"][k] for k in range(3)]
+    outside = math.sqrt(sum(max(x, 0) ** 2 for x in d))
+    return outside if outside > 0 else max(d)
+
+
+def make_obstacle(rng, p, direction, box_hi):
+    """One obstacle near path point p (x, y, h) with unit horizontal path direction."""
+    side = (-direction[1], direction[0])
+    kind = rng.choices(["cylinder", "sphere", "box"], weights=[0.5, 0.25, 0.25])[0]
+    lateral = rng.uniform(-30, 30)
+    x, y = p[0] + lateral * side[0], p[1] + lateral * side[1]
+    h = p[2] + rng.uniform(-5, 5)
+    if kind == "cylinder":
+        r = round(rng.uniform(2, 20), 2)
+        tall = rng.random() < 0.7
+        z = [-50, 400] if tall else [round(h - rng.uniform(5, 20), 2), round(h + rng.uniform(2, 20), 2)]
+        o = {"shape": "cylinder", "center": [round(x, 2), round(y, 2)], "radius": r, "z": z}
+        reach = r
+    elif kind == "sphere":
+        r = round(rng.uniform(2, 12), 2)
+        o = {"shape": "sphere", "center": [round(x, 2), round(y, 2), round(h, 2)], "radius": r}
+        reach = r
+    else:
+        size = [round(rng.uniform(4, 30), 2) for _ in range(3)]
+        o = {"shape": "box", "center": [round(x, 2), round(y, 2), round(h, 2)], "size": size}
+        reach = 0.5 * math.hypot(size[0], size[1])
+    if rng.random() < 0.2:
+        speed = round(rng.uniform(2, 10), 2)
+        a = rng.uniform(0, 2 * math.pi)
+        if rng.random() < 0.5:
+            dist = rng.uniform(20, 50)
+            to = [round(o["center"][0] + dist * math.cos(a), 2), round(o["center"][1] + dist * math.sin(a), 2)]
+            if kind != "cylinder":
+                to.append(o["center"][2])
+            o["motion"] = {"type": "back_and_forth", "to": to, "speed": speed}
+        else:
+            v = [round(speed * math.cos(a), 2), round(speed * math.sin(a), 2)] + ([] if kind == "cylinder" else [0])
+            o["motion"] = {"type": "constant_velocity", "velocity": v}
+    return o, reach
+
+
+def clear_of_start(o, reach, box_hi):
+    """The loader refuses obstacles over the initial box; keep a wide berth (and of moving paths)."""
+    c = o["center"]
+    span = 0.0
+    m = o.get("motion")
+    if m:
+        span = 60.0
+    return math.hypot(c[0] - 0.5 * box_hi, c[1] - 0.5 * box_hi) > reach + box_hi + 10.0 + span
+
+
+def yaml_value(v):
+    if isinstance(v, list):
+        return "[" + ", ".join(yaml_value(x) for x in v) + "]"
+    if isinstance(v, dict):
+        return "{" + ", ".join(f"{k}: {yaml_value(x)}" for k, x in v.items()) + "}"
+    if isinstance(v, str):
+        return '"' + v + '"'
+    return repr(v) if isinstance(v, float) else str(v)
+
+
+def leader_checks(obstacles, path, duration):
+    """(ends_at_obstacle, pinched_gap): the leader-made impossibilities of the module doc."""
+    end = path[-1]
+    ends = any(surface_distance(o, end, duration) < 1.0 for o in obstacles)
+    pinched = False
+    for i, p in enumerate(path[::5]):
+        t = 5 * i * SAMPLE_DT
+        gaps = sorted(d for d in (surface_distance(o, p, t) for o in obstacles) if d > 0)
+        if len(gaps) >= 2 and gaps[0] + gaps[1] < 2.0:
+            pinched = True  # between two surfaces less than 2 m apart (approximately: along the line through p)
+            break
+    return ends, pinched
+
+
+def generate_scene(index, seed):
+    rng = random.Random(seed * 1_000_003 + index)
+    count = int(round(math.exp(rng.uniform(math.log(10), math.log(200)))))
+    box = round(10.0 * (count / 50.0) ** (1.0 / 3.0), 2)
+    duration = round(rng.uniform(40, 60), 1)
+    kind, exprs, velocity = leader_path(rng)
+    path = integrate(velocity, duration)
+    density = rng.choice([0.25, 0.5, 1.0])
+    length = sum(math.dist(path[i], path[i + 1]) for i in range(len(path) - 1))
+    wanted = max(1, int(round(density * length / 20.0)))
+    obstacles, attempts = [], 0
+    while len(obstacles) < wanted and attempts < 50 * wanted:
+        attempts += 1
+        i = rng.randrange(len(path) - 1)
+        if i * SAMPLE_DT * 6.0 < 15.0:
+            continue  # the first 15 m (at least) of the path stay free
+        d = (path[i + 1][0] - path[i][0], path[i + 1][1] - path[i][1])
+        n = math.hypot(*d)
+        if n < 1e-9:
+            continue
+        o, reach = make_obstacle(rng, path[i], (d[0] / n, d[1] / n), box)
+        if clear_of_start(o, reach, box):
+            obstacles.append(o)
+    ends, pinched = leader_checks(obstacles, path, duration)
+    lines = [
+        f"# Generated by scripts/random_scenes.py (seed {seed}, scene {index}); leader path: {kind}.",
+        f"name: scene_{index:03d}",
+        "seed: 1",
+        f"duration: {duration}",
+        "swarm:",
+        f"  count: {count}",
+        f"  init: {{x: [0, {box}], y: [0, {box}], h: [0, {box}]}}",
+        "sensor: {type: raycast}",
+        "leader:",
+        "  start: [0, 0, 0]",
+        f"  velocity: {yaml_value(exprs)}",
+        "obstacles:",
+    ]
+    lines += [f"  - {yaml_value(o)}" for o in obstacles]
+    moving = sum(1 for o in obstacles if "motion" in o)
+    shapes = {s: sum(1 for o in obstacles if o["shape"] == s) for s in ("cylinder", "sphere", "box")}
+    row = {"scene": f"scene_{index:03d}", "uavs": count, "duration": duration, "leader_path": kind,
+           "density": density, "obstacles": len(obstacles), "moving": moving, **shapes,
+           "leader_ends_at_obstacle": int(ends), "leader_pinched_gap": int(pinched)}
+    return "\n".join(lines) + "\n", row
+
+
+def generate(args):
+    out = pathlib.Path(args.out)
+    out.mkdir(parents=True, exist_ok=True)
+    rows = []
+    for k in range(args.count):
+        text, row = generate_scene(k, args.seed)
+        (out / f"{row['scene']}.yaml").write_text(text)
+        rows.append(row)
+    with open(out / "scenes.csv", "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=list(rows[0]))
+        w.writeheader()
+        w.writerows(rows)
+    bases = "\n".join(f"  - {r['scene']}.yaml" for r in rows)
+    head = f"# Generated by scripts/random_scenes.py --count {args.count} --seed {args.seed}.\nbase:\n{bases}\nseeds: 1\n"
+    (out / "sweep_safe.yaml").write_text(head + "controllers: [starling, olfati_saber]\nset:\n  controller.profile: safe\n")
+    (out / "sweep_calibrated.yaml").write_text(head + "controllers: [starling]\nset:\n  controller.profile: calibrated\n")
+    print(f"{args.count} scenes in {out}; catalogue {out / 'scenes.csv'}; sweeps sweep_safe.yaml, sweep_calibrated.yaml")
+
+
+def report(args):
+    scenes = {r["scene"]: r for r in csv.DictReader(open(pathlib.Path(args.scenes) / "scenes.csv"))}
+    groups = {}
+    for runs in args.runs:
+        label = pathlib.Path(runs).parent.name
+        for r in csv.DictReader(open(runs)):
+            if r["status"] != "complete":
+                sys.exit(f"{runs}: run {r['run_id']} of {r['scenario']} is {r['status']}: {r['message']}")
+            groups.setdefault((r["controller"], label), []).append(r)
+    print("| controller | profile | scenes | fully safe | unsafe, 95 % upper bound | scenes with UAV-UAV contact | mean order |")
+    print("|---|---|---|---|---|---|---|")
+    failures = []
+    for apart in (False, True):
+        for (controller, label), rows in sorted(groups.items()):
+            chosen = [r for r in rows if impossible(scenes[r["scenario"]]) == apart]
+            if not chosen:
+                continue
+            unsafe = [r for r in chosen if float(r["safety.min"]) < 1.0]
+            n, k = len(chosen), len(unsafe)
+            bound = f"0 (rule of three: < {3 / n:.3f})" if k == 0 else f"{k / n:.3f} (Wilson: < {wilson_upper(k, n):.3f})"
+            touching = sum(1 for r in chosen if float(r["contacts.uav_contact_steps"]) > 0)
+            order = sum(float(r["order.mean"]) for r in chosen) / n
+            profile = label if controller == "starling" else "-"
+            kind = "leader makes it impossible" if apart else "feasible"
+            print(f"| {controller} | {profile} | {kind}: {n} | {n - k} | {bound} | {touching} | {order:.3f} |")
+            if not apart:
+                failures += [(controller, profile, r) for r in unsafe]
+    apart = [s for s in scenes.values() if impossible(s)]
+    print(f"\nScenes whose leader makes safety impossible, reported apart ({len(apart)}): "
+          + (", ".join(f"{s['scene']} ({'ends at an obstacle' if s['leader_ends_at_obstacle'] == '1' else 'gap under 2 m'})"
+                       for s in apart) or "none"))
+    if failures:
+        print("\nUnsafe scenes:\n")
+        print("| controller | profile | scene | UAVs | leader path | obstacles (moving) | min safety | UAVs ever in a zone |")
+        print("|---|---|---|---|---|---|---|---|")
+        for controller, profile, r in failures:
+            s = scenes[r["scenario"]]
+            print(f"| {controller} | {profile} | {s['scene']} | {s['uavs']} | {s['leader_path']} | {s['obstacles']} ({s['moving']}) "
+                  f"| {float(r['safety.min']):.3f} | {r['contacts.uavs_ever_in_obstacle_zone']} |")
+
+
+def impossible(scene):
+    return scene["leader_ends_at_obstacle"] == "1" or scene["leader_pinched_gap"] == "1"
+
+
+def wilson_upper(k, n, z=1.96):
+    p = k / n
+    centre = p + z * z / (2 * n)
+    half = z * math.sqrt(p * (1 - p) / n + z * z / (4 * n * n))
+    return (centre + half) / (1 + z * z / n)
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    sub = ap.add_subparsers(dest="command", required=True)
+    g = sub.add_parser("generate", help="write the scenes, their catalogue and the sweep files")
+    g.add_argument("--count", type=int, default=200)
+    g.add_argument("--seed", type=int, default=1)
+    g.add_argument("--out", required=True)
+    r = sub.add_parser("report", help="summarise the sweeps' runs.csv over the scenes")
+    r.add_argument("scenes", help="the directory `generate` wrote")
+    r.add_argument("runs", nargs="+", help="runs.csv of each sweep (its directory name labels the profile)")
+    args = ap.parse_args()
+    generate(args) if args.command == "generate" else report(args)
+
+
+if __name__ == "__main__":
+    main()
