@@ -31,6 +31,8 @@ endfunction()
 starling_test_suite(starling_unit_tests unit unit)
 starling_test_suite(starling_integration_tests integration integration)
 starling_test_suite(starling_paper_tests paper paper)
+# Its own binary: it replaces the global operator new to count allocations.
+starling_test_suite(starling_alloc_tests alloc unit)
 
 # The renderer's tests (tests/unit/render/, tests/integration/frames_test.cpp) need starling_render.
 if(TARGET starling_render)

@@ -10,7 +10,9 @@ namespace starling {
 
 StarlingController::StarlingController(const StarlingParams& p, const ControllerContext& context)
     : p_(p), prediction_(PredictionSettings::from(p, context.sensor_range)),
-      latch_(static_cast<std::size_t>(std::max(context.uav_count, 0))) {}
+      latch_(static_cast<std::size_t>(std::max(context.uav_count, 0))) {
+  for (RotationLatch& l : latch_) l.reserve(4);  // obstacles steered around at once: rarely more than one
+}
 
 Decision StarlingController::decide(const DecisionInput& in) {
   StarlingTerms terms;

@@ -21,10 +21,16 @@ double order_parameter(std::span<const Vec3> velocities) {
 }
 
 Metrics compute_metrics(const MetricsInput& in, std::vector<double>& per_obstacle_clearance) {
+  MetricsScratch scratch;
+  return compute_metrics(in, per_obstacle_clearance, scratch);
+}
+
+Metrics compute_metrics(const MetricsInput& in, std::vector<double>& per_obstacle_clearance, MetricsScratch& scratch) {
   Metrics m;
   m.t = in.t;
   const std::size_t n = in.uavs.size();
-  std::vector<Vec3> velocities(n);
+  std::vector<Vec3>& velocities = scratch.velocities;
+  velocities.resize(n);
   Vec3 centroid = Vec3::Zero();
   for (std::size_t i = 0; i < n; ++i) {
     velocities[i] = velocity_vector(in.uavs[i]);
@@ -43,7 +49,10 @@ Metrics compute_metrics(const MetricsInput& in, std::vector<double>& per_obstacl
   // the signed distance, so a pair whose bound cannot lower the obstacle's
   // minimum, the global minimum or this UAV's virtual-zone test is skipped.
   const std::size_t obstacle_count = in.obstacles.size();
-  std::vector<Vec3> centers(obstacle_count), half(obstacle_count);
+  std::vector<Vec3>& centers = scratch.centers;
+  std::vector<Vec3>& half = scratch.half;
+  centers.resize(obstacle_count);
+  half.resize(obstacle_count);
   for (std::size_t k = 0; k < obstacle_count; ++k) {
     centers[k] = in.obstacles[k].center_at(in.t);
     half[k] = in.obstacles[k].half_extents();

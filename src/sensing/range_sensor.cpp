@@ -36,6 +36,8 @@ ScanCounts RangeSensor::scan_labelled(const CollisionWorld& world, const Vec3& p
   };
   thread_local std::vector<Window> windows;
   thread_local std::vector<int> prisms, others;
+  const auto obstacles = static_cast<std::size_t>(world.obstacle_count());
+  if (windows.capacity() < obstacles) windows.reserve(obstacles), prisms.reserve(obstacles), others.reserve(obstacles);
   windows.clear();
   prisms.clear();
   others.clear();

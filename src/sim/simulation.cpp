@@ -26,6 +26,15 @@ struct Scratch {
   PerceptionScratch perception;
   std::vector<ObstacleEstimate> truth;
   std::vector<NeighbourBroadcast> inbox;  ///< the deciding UAV's received broadcasts
+
+  /// Room for a reading of `rays`, every obstacle and `neighbours` broadcasts.
+  void reserve(std::size_t rays, std::size_t obstacles, std::size_t neighbours) {
+    candidates.reserve(obstacles);
+    reading.ranges.reserve(rays);
+    perception.reserve(rays);
+    truth.reserve(obstacles);
+    inbox.reserve(neighbours);
+  }
 };
 
 std::string describe_fault(int uav, double t, const std::string& quantity) {
@@ -37,9 +46,14 @@ std::string describe_fault(int uav, double t, const std::string& quantity) {
 }  // namespace
 
 struct Simulation::Parallel {
-  explicit Parallel(int threads) : arena(threads > 0 ? threads : tbb::info::default_concurrency()) {}
+  Parallel(int threads, std::size_t rays, std::size_t obstacles, std::size_t neighbours)
+      : arena(threads > 0 ? threads : tbb::info::default_concurrency()), scratch([=] {
+          Scratch s;
+          s.reserve(rays, obstacles, neighbours);
+          return s;
+        }) {}
   tbb::task_arena arena;
-  tbb::enumerable_thread_specific<Scratch> scratch;
+  tbb::enumerable_thread_specific<Scratch> scratch;  // one per worker thread, made with room to spare
 
   template <class Fn>
   void for_each(std::size_t n, Fn&& fn) {
@@ -65,7 +79,8 @@ Simulation::Simulation(const Scenario& scenario, int threads)
       radio_(scenario.radio, scenario.dt, scenario.seed, uavs_.size()),
       gnss_model_(scenario.gnss, scenario.dt, scenario.seed),
       wind_model_(scenario.wind, scenario.dt, scenario.seed),
-      parallel_(std::make_unique<Parallel>(threads)) {
+      parallel_(std::make_unique<Parallel>(threads, sensor_.fan().size(), scenario.obstacles.size(),
+                                           std::min<std::size_t>(static_cast<std::size_t>(scenario.swarm.count), 256))) {
   ControllerContext context;
   context.uav_count = scenario.swarm.count;
   context.dt = scenario.dt;
@@ -75,6 +90,13 @@ Simulation::Simulation(const Scenario& scenario, int threads)
   const std::size_t n = uavs_.size();
   positions_.resize(n);
   estimates_.resize(n);
+  // Room for the obstacles a UAV perceives at once, so steps do not allocate
+  // (bounded: a flock of 10,000 among hundreds of obstacles sees few each).
+  const std::size_t perceived = std::min<std::size_t>(scenario.obstacles.size(), 8) + 4;
+  for (std::size_t i = 0; i < n; ++i) {
+    estimates_[i].reserve(perceived);
+    perception_[i].reserve(perceived);
+  }
   rounds_.resize(static_cast<std::size_t>(radio_.delay_steps()) + 1);
   for (RadioRound& r : rounds_) {
     r.broadcasts.resize(n);
@@ -290,7 +312,8 @@ void Simulation::communicate() {
 void Simulation::decide_and_integrate() {
   const double t = time();
   const LeaderReference leader = leader_.reference();
-  std::vector<std::uint8_t> bad_command(uavs_.size(), 0);
+  std::vector<std::uint8_t>& bad_command = bad_command_;
+  bad_command.assign(uavs_.size(), 0);
   parallel_->for_each(uavs_.size(), [&](std::size_t i, Scratch& s) {
     const UavState& u = uavs_[i];
     if (!flying_[i]) {  // frozen where it stopped
@@ -350,7 +373,7 @@ void Simulation::decide_and_integrate() {
 }
 
 void Simulation::evaluate() {
-  contacts_ = world_.check_contacts();
+  world_.check_contacts(contacts_);
   MetricsInput in;
   in.t = time();
   in.uavs = uavs_;
@@ -375,7 +398,7 @@ void Simulation::evaluate() {
   in.contacts = &contacts_;
   in.min_uav_distance = *std::min_element(nearest_.begin(), nearest_.end());
   in.virtual_zone_clearance = scenario_.virtual_zone_clearance;
-  metrics_ = compute_metrics(in, obstacle_clearance_);
+  metrics_ = compute_metrics(in, obstacle_clearance_, metrics_scratch_);
 }
 
 void Simulation::step() {

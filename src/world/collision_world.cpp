@@ -220,6 +220,7 @@ template <class RayOf>
 double CollisionWorld::Impl::nearest_fraction(std::span<const int> candidates, RayOf ray_of, int& struck) const {
   const Impl& w = *this;
   thread_local std::vector<std::pair<double, int>> order;
+  if (order.capacity() < w.specs.size()) order.reserve(w.specs.size());  // once per thread: no allocation per ray
   order.clear();
   for (int index : candidates) {
     const auto k = static_cast<std::size_t>(index);
@@ -301,11 +302,17 @@ RayHit CollisionWorld::cast_footprint(const Vec2& from, const Vec2& dir, double 
 }
 
 ContactReport CollisionWorld::check_contacts() {
+  ContactReport report;
+  check_contacts(report);
+  return report;
+}
+
+void CollisionWorld::check_contacts(ContactReport& report) {
   Impl& w = *impl_;
   w.world.computeOverlappingPairs();
   w.dispatcher.dispatchAllCollisionPairs(w.broadphase.getOverlappingPairCache(), w.world.getDispatchInfo(),
                                          &w.dispatcher);
-  ContactReport report;
+  report.obstacle_pairs = report.uav_pairs = 0;
   report.in_zone.assign(w.uav_objects.size(), 0);
   const int manifolds = w.dispatcher.getNumManifolds();
   for (int m = 0; m < manifolds; ++m) {
@@ -321,7 +328,6 @@ ContactReport CollisionWorld::check_contacts() {
       report.in_zone[static_cast<std::size_t>(a >= 0 ? a : b)] = 1;
     }
   }
-  return report;
 }
 
 }  // namespace starling

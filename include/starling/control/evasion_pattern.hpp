@@ -67,6 +67,7 @@ class RotationLatch {
   /// Ends a decision: obstacles not resolved in it are forgotten.
   void commit();
   void clear() { current_.clear(), next_.clear(); }
+  void reserve(std::size_t obstacles) { current_.reserve(obstacles), next_.reserve(obstacles); }
 
  private:
   std::vector<std::pair<int, int>> current_, next_;  // (track id, c_r), sorted by track id

@@ -47,4 +47,10 @@ struct MetricsInput {
 /// for each obstacle, the smallest centre-to-surface distance of any UAV.
 Metrics compute_metrics(const MetricsInput& in, std::vector<double>& per_obstacle_clearance);
 
+/// Buffers of compute_metrics, kept by the caller so a step allocates nothing.
+struct MetricsScratch {
+  std::vector<Vec3> velocities, centers, half;
+};
+Metrics compute_metrics(const MetricsInput& in, std::vector<double>& per_obstacle_clearance, MetricsScratch& scratch);
+
 }  // namespace starling

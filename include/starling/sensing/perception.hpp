@@ -23,6 +23,19 @@ struct PerceptionScratch {
   std::vector<Vec2> cluster_points;
   std::vector<int> merged_into;
   std::vector<Vec2> merged_points;
+
+  /// Room for a reading of `rays` (no cluster has more rays, nor a scan more clusters).
+  void reserve(std::size_t rays) {
+    points.reserve(rays);
+    labels.reserve(rays);
+    clusters.reserve(rays);
+    best_tilt.reserve(rays);
+    offsets.reserve(rays + 1);
+    fill.reserve(rays);
+    cluster_points.reserve(rays);
+    merged_into.reserve(rays);
+    merged_points.reserve(rays);
+  }
 };
 
 class Perception {
@@ -39,6 +52,11 @@ class Perception {
   void estimates_at(double t, const Vec3& position, std::vector<ObstacleEstimate>& out) const;
 
   const TrackerCounts& counts() const { return tracker_.counts(); }
+  /// Room for this many estimates and tracks, so updates do not allocate.
+  void reserve(std::size_t obstacles) {
+    truth_.reserve(obstacles);
+    tracker_.reserve(obstacles);
+  }
 
  private:
   SensorConfig config_;

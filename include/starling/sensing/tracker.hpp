@@ -65,6 +65,13 @@ class Tracker {
 
   const TrackerCounts& counts() const { return counts_; }
   std::size_t track_count() const { return tracks_.size(); }
+  /// Room for this many tracks (and their association scratch).
+  void reserve(std::size_t tracks) {
+    tracks_.reserve(tracks);
+    assigned_track_.reserve(tracks);
+    assigned_cluster_.reserve(tracks);
+    pairs_.reserve(tracks);
+  }
 
  private:
   struct Track {

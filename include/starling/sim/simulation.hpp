@@ -160,6 +160,8 @@ class Simulation {
 
   ContactReport contacts_;
   Metrics metrics_;
+  MetricsScratch metrics_scratch_;
+  std::vector<std::uint8_t> bad_command_;  ///< per UAV, this step: its command was not finite
   std::vector<double> obstacle_clearance_;
   LimitCounts limits_;
   int watched_uav_ = -1;

@@ -86,6 +86,8 @@ class CollisionWorld {
 
   /// Runs the broadphase and narrowphase and counts penetrating contacts.
   ContactReport check_contacts();
+  /// The same into `out`, reusing its buffer.
+  void check_contacts(ContactReport& out);
 
   int obstacle_count() const;
 
