@@ -169,7 +169,11 @@ bool Simulation::sensor_due(std::int64_t k) const {
   return std::floor(static_cast<double>(k) * r + 1e-9) > std::floor(static_cast<double>(k - 1) * r + 1e-9);
 }
 
+void Simulation::sense_ahead() { sense(); }
+
 void Simulation::sense() {
+  if (sensed_step_ == step_) return;  // done ahead by sense_ahead()
+  sensed_step_ = step_;
   const double t = time();
   const bool due = sensor_due(step_);
   const bool oracle = scenario_.sensor.type == SensorType::oracle;
@@ -200,6 +204,7 @@ void Simulation::sense() {
       sensed_[i].returns += c.returns;
       sensed_[i].dropped_returns += c.dropped;
       if (static_cast<int>(i) == watched_uav_) watched_reading_ = s.reading;
+      if (!readings_.empty()) readings_[i] = s.reading;
       if (delayed) {
         delays_[i].push(s.reading);
       } else {
@@ -287,9 +292,30 @@ void Simulation::communicate() {
   });
 }
 
+void Simulation::gather_input(std::size_t i, std::vector<NeighbourBroadcast>& inbox, DecisionInput& in) const {
+  if (radio_.ideal()) {
+    inbox.clear();
+    const RadioRound& r = rounds_[0];
+    for (int j : r.heard[i]) inbox.push_back(r.broadcasts[static_cast<std::size_t>(j)]);
+  } else {
+    radio_.inbox(static_cast<int>(i), step_, inbox);
+  }
+  const UavState& u = uavs_[i];
+  in.t = time();
+  in.self = {static_cast<int>(i), believed_q_[i], believed_p_[i], u.V, u.psi, u.hdot};
+  in.neighbours = inbox;
+  in.obstacles = estimates_[i];
+  in.leader = leader_.reference();
+}
+
+DecisionInput Simulation::decision_input(int uav, std::vector<NeighbourBroadcast>& inbox) const {
+  DecisionInput in;
+  gather_input(static_cast<std::size_t>(uav), inbox, in);
+  return in;
+}
+
 void Simulation::decide_and_integrate() {
   const double t = time();
-  const LeaderReference leader = leader_.reference();
   std::vector<std::uint8_t> bad_command(uavs_.size(), 0);
   parallel_->for_each(uavs_.size(), [&](std::size_t i, Scratch& s) {
     const UavState& u = uavs_[i];
@@ -299,19 +325,8 @@ void Simulation::decide_and_integrate() {
       hits_[i] = {};
       return;
     }
-    if (radio_.ideal()) {
-      s.inbox.clear();
-      const RadioRound& r = rounds_[0];
-      for (int j : r.heard[i]) s.inbox.push_back(r.broadcasts[static_cast<std::size_t>(j)]);
-    } else {
-      radio_.inbox(static_cast<int>(i), step_, s.inbox);
-    }
     DecisionInput in;
-    in.t = t;
-    in.self = {static_cast<int>(i), believed_q_[i], believed_p_[i], u.V, u.psi, u.hdot};
-    in.neighbours = s.inbox;
-    in.obstacles = estimates_[i];
-    in.leader = leader;
+    gather_input(i, s.inbox, in);
     const Decision d = controller_->decide(in);
     if (!all_finite(d.u)) {
       bad_command[i] = 1;

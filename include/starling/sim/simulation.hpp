@@ -64,6 +64,17 @@ class Simulation {
   /// becomes non-finite; the state is then left at the last good step.
   void step();
 
+  /// Runs the coming step's sensing now (step() then skips it), so that
+  /// decision_input() shows what each UAV will decide from before it decides:
+  /// how an external controller (control/external.hpp) gets its inputs. The
+  /// results are the same as without it.
+  void sense_ahead();
+  /// What UAV i decides from at the coming step, after sense_ahead(); its
+  /// neighbours go into `inbox`, which the result points into.
+  DecisionInput decision_input(int uav, std::vector<NeighbourBroadcast>& inbox) const;
+  /// The controller the scenario named (e.g. to hand an ExternalController its commands).
+  Controller& controller() { return *controller_; }
+
   const Scenario& scenario() const { return scenario_; }
   std::int64_t step_index() const { return step_; }
   /// Simulated time, step * dt (never accumulated).
@@ -92,6 +103,10 @@ class Simulation {
   /// Keeps the last scan of one UAV (for the renderer's overlay).
   void watch_rays(int uav) { watched_uav_ = uav; }
   const SensorReading& watched_reading() const { return watched_reading_; }
+  /// Keeps every UAV's last scan from now on (reading()); off by default, it costs a copy per scan.
+  void keep_readings() { readings_.resize(uavs_.size()); }
+  /// UAV i's last scan since keep_readings(); empty ranges before the first (and with the oracle sensor).
+  const SensorReading& reading(int uav) const { return readings_[static_cast<std::size_t>(uav)]; }
   const RayFan& ray_fan() const { return sensor_.fan(); }
   /// The obstacle estimates UAV i decided with at the last step.
   std::span<const ObstacleEstimate> estimates(int uav) const;
@@ -103,6 +118,7 @@ class Simulation {
   void update_positions();
   void sense();
   void communicate();
+  void gather_input(std::size_t i, std::vector<NeighbourBroadcast>& inbox, DecisionInput& in) const;
   void decide_and_integrate();
   void evaluate();
 
@@ -164,6 +180,8 @@ class Simulation {
   LimitCounts limits_;
   int watched_uav_ = -1;
   SensorReading watched_reading_;
+  std::vector<SensorReading> readings_;  ///< per UAV after keep_readings(), else empty
+  std::int64_t sensed_step_ = -1;        ///< the step whose sensing is done (sense_ahead)
 
   struct Parallel;
   std::unique_ptr<Parallel> parallel_;

@@ -58,7 +58,7 @@ TEST(SweepFile, RefusalsNameFileLineColumnAndKey) {
             "sweep file's folder)");
   EXPECT_EQ(refusal("base: dynamic_threat.yaml\ncontrollers: [starling, olfati_sabre]\n"),
             "s.yaml:2:25: controllers.1: unknown controller type 'olfati_sabre' (did you mean 'olfati_saber'?); expected one "
-            "of starling, olfati_saber, leader_tracking");
+            "of starling, olfati_saber, leader_tracking, external");
   EXPECT_EQ(refusal("base: []\n"), "s.yaml:1:7: base: expected a scenario file path or a non-empty list of them");
   EXPECT_EQ(refusal("base: dynamic_threat.yaml\ncontrollers: {a: 1}\n"),
             "s.yaml:2:14: controllers: expected a controller type or a non-empty list of them");
