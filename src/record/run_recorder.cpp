@@ -15,6 +15,13 @@ void field(std::string& line, double v) {
 
 }  // namespace
 
+ObstacleRow obstacle_row(const Simulation& sim, std::size_t k) {
+  const ObstacleSpec& o = sim.scenario().obstacles[k];
+  // Boxes have no radius; their circumscribed horizontal radius is written.
+  return {o.center_at(sim.time()), o.shape == ShapeType::box ? 0.5 * std::hypot(o.size.x(), o.size.y()) : o.radius,
+          sim.obstacle_clearances()[k]};
+}
+
 RunRecorder::RunRecorder(const std::filesystem::path& dir, const Scenario& scenario, bool record_series)
     : dir_(dir), scenario_(scenario) {
   // A summary left by an earlier run in this directory (--force) must not vouch for this one,
@@ -70,17 +77,14 @@ void RunRecorder::record(const Simulation& sim) {
   leader_->write(line_);
 
   line_.clear();
-  const auto clearances = sim.obstacle_clearances();
   for (std::size_t k = 0; k < scenario_.obstacles.size(); ++k) {
-    const ObstacleSpec& o = scenario_.obstacles[k];
-    const Vec3 c = o.center_at(t);
+    const ObstacleRow row = obstacle_row(sim, k);
     append_double(line_, t);
     line_ += ',' + std::to_string(k) + ',';
-    line_ += kShapeNames[static_cast<std::size_t>(o.shape)];
-    for (int d = 0; d < 3; ++d) field(line_, c[d]);
-    // Boxes have no radius; their circumscribed horizontal radius is written.
-    field(line_, o.shape == ShapeType::box ? 0.5 * std::hypot(o.size.x(), o.size.y()) : o.radius);
-    field(line_, clearances[k]);
+    line_ += kShapeNames[static_cast<std::size_t>(scenario_.obstacles[k].shape)];
+    for (int d = 0; d < 3; ++d) field(line_, row.center[d]);
+    field(line_, row.radius);
+    field(line_, row.min_clearance);
     line_ += '\n';
   }
   obstacles_->write(line_);

@@ -4,7 +4,7 @@
 
 #include <chrono>
 #include <cstdio>
-#include <optional>
+#include <stdexcept>
 
 #include "starling/common/errors.hpp"
 #include "starling/metrics/summary.hpp"
@@ -103,53 +103,96 @@ void prepare_output_dir(const std::filesystem::path& dir, bool force) {
   }
 }
 
-RunResult run_scenario(const Scenario& scenario, const RunOptions& options) {
-  const auto start = Clock::now();
-  // Built first: a scenario that cannot be set up (e.g. UAVs that do not fit
-  // in their initial box) fails before any directory or file is created.
-  Simulation sim(scenario, options.threads);
-  if (options.watch_uav >= 0) sim.watch_rays(options.watch_uav);
-  const bool write = !options.out_dir.empty();
-  if (write) prepare_output_dir(options.out_dir, options.force);
-  std::optional<RunRecorder> recorder;
-  if (write) recorder.emplace(options.out_dir, scenario, options.record_series);
-  MetricsSummary stats;
-  Progress progress(scenario, options.quiet);
-  RunResult result;
+RunSession::RunSession(const Scenario& scenario, int threads)
+    : start_(Clock::now()),
+      sim_(std::make_unique<Simulation>(scenario, threads)),
+      stats_(std::make_unique<MetricsSummary>()) {
+  stats_->add(sim_->metrics(), sim_->in_zone());
+}
 
-  auto observe = [&] {
-    stats.add(sim.metrics(), sim.in_zone());
-    if (recorder && sim.step_index() % scenario.record_every == 0) recorder->record(sim);
-    if (options.on_step) options.on_step(sim);
-  };
-  observe();
-  const std::int64_t steps = scenario.step_count();
+RunSession::~RunSession() = default;
+
+void RunSession::record_to(const std::filesystem::path& dir, bool force, bool record_series) {
+  if (sim_->step_index() != 0 || recorder_) throw InputError(dir.string() + ": recording starts with the run's first step");
+  prepare_output_dir(dir, force);
+  recorder_ = std::make_unique<RunRecorder>(dir, sim_->scenario(), record_series);
+  recorder_->record(*sim_);
+}
+
+bool RunSession::recording() const { return recorder_ != nullptr; }
+
+void RunSession::on_step(std::function<void(const Simulation&)> fn) {
+  on_step_ = std::move(fn);
+  if (on_step_) on_step_(*sim_);
+}
+
+void RunSession::observe() {
+  stats_->add(sim_->metrics(), sim_->in_zone());
+  if (recorder_ && sim_->step_index() % sim_->scenario().record_every == 0) recorder_->record(*sim_);
+  if (on_step_) on_step_(*sim_);
+}
+
+void RunSession::step() {
   try {
-    while (sim.step_index() < steps) {
-      if (options.stop && options.stop->load()) {
-        result.status = RunStatus::interrupted;
-        result.message = "interrupted at t = " + std::to_string(sim.time()) + " s";
-        break;
-      }
-      sim.step();
-      observe();
-      progress.update(sim.time());
-    }
+    sim_->step();
   } catch (const SimulationFault& fault) {
-    result.status = RunStatus::fault;
-    result.message = fault.what();
+    fault_ = fault.what();
+    throw;
   }
-  progress.update(sim.time(), true);
-  result.steps = sim.step_index();
-  result.time_reached = sim.time();
-  result.wall_seconds = std::chrono::duration<double>(Clock::now() - start).count();
+  observe();
+}
+
+bool RunSession::done() const { return !fault_.empty() || sim_->step_index() >= sim_->scenario().step_count(); }
+
+RunResult RunSession::finish(RunStatus status, std::string message, int threads) {
+  if (finished_) throw std::logic_error("RunSession::finish: the run is already finished");
+  finished_ = true;
+  RunResult result;
+  result.status = status;
+  result.message = std::move(message);
+  result.steps = sim_->step_index();
+  result.time_reached = sim_->time();
+  result.wall_seconds = std::chrono::duration<double>(Clock::now() - start_).count();
   nlohmann::ordered_json timing = {{"wall_seconds", result.wall_seconds},
                                    {"real_time_factor", result.wall_seconds > 0 ? result.time_reached / result.wall_seconds : 0.0},
                                    {"steps_per_second", result.wall_seconds > 0 ? result.steps / result.wall_seconds : 0.0},
-                                   {"threads", options.threads}};
-  result.summary = make_summary(scenario, sim, stats, result);
-  if (recorder) recorder->finish(result.summary, timing);
+                                   {"threads", threads}};
+  result.summary = make_summary(sim_->scenario(), *sim_, *stats_, result);
+  if (recorder_) recorder_->finish(result.summary, timing);
   return result;
+}
+
+RunResult run_to_end(RunSession& run, const RunOptions& options) {
+  const Simulation& sim = run.simulation();
+  Progress progress(sim.scenario(), options.quiet);
+  RunStatus status = run.fault().empty() ? RunStatus::complete : RunStatus::fault;
+  std::string message = run.fault();
+  try {
+    while (!run.done()) {
+      if (options.stop && options.stop->load()) {
+        status = RunStatus::interrupted;
+        message = "interrupted at t = " + std::to_string(sim.time()) + " s";
+        break;
+      }
+      run.step();
+      progress.update(sim.time());
+    }
+  } catch (const SimulationFault& fault) {
+    status = RunStatus::fault;
+    message = fault.what();
+  }
+  progress.update(sim.time(), true);
+  return run.finish(status, std::move(message), options.threads);
+}
+
+RunResult run_scenario(const Scenario& scenario, const RunOptions& options) {
+  // The simulation is built first: a scenario that cannot be set up (e.g. UAVs
+  // that do not fit in their initial box) fails before any directory or file is created.
+  RunSession run(scenario, options.threads);
+  if (options.watch_uav >= 0) run.simulation().watch_rays(options.watch_uav);
+  if (!options.out_dir.empty()) run.record_to(options.out_dir, options.force, options.record_series);
+  if (options.on_step) run.on_step(options.on_step);
+  return run_to_end(run, options);
 }
 
 }  // namespace starling

@@ -22,6 +22,14 @@ inline constexpr const char* kMetricsHeader =
     "t,order,safety,tracking_error,altitude_error,min_obstacle_clearance,min_uav_distance,obstacle_contacts,"
     "uav_contacts,virtual_zone_uavs,evading,following";
 
+/// One obstacle's obstacles.csv row at the simulation's time (shared with the Python package).
+struct ObstacleRow {
+  Vec3 center;           ///< m
+  double radius;         ///< m; a box's circumscribed horizontal radius
+  double min_clearance;  ///< m, closest UAV centre to the surface (negative inside)
+};
+ObstacleRow obstacle_row(const Simulation& sim, std::size_t k);
+
 class RunRecorder {
  public:
   /// Opens the partial files in `dir` (which must exist). Without

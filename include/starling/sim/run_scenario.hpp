@@ -4,8 +4,10 @@
 // tests and any tool that runs scenarios.
 
 #include <atomic>
+#include <chrono>
 #include <filesystem>
 #include <functional>
+#include <memory>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -14,6 +16,8 @@
 
 namespace starling {
 
+class MetricsSummary;
+class RunRecorder;
 class Simulation;
 
 struct RunOptions {
@@ -43,6 +47,52 @@ struct RunResult {
   std::int64_t steps = 0;
   nlohmann::ordered_json summary;  ///< the content of summary.json (docs/FORMATS.md)
 };
+
+/// A run in progress, stepped by its owner: the simulation, the run statistics
+/// of summary.json and, once record_to() is called, the recorder. run_scenario()
+/// drives one to its end; the Python package steps one from outside.
+class RunSession {
+ public:
+  /// Builds the simulation and takes the initial state into the statistics.
+  RunSession(const Scenario& scenario, int threads);
+  ~RunSession();
+
+  Simulation& simulation() { return *sim_; }
+  const Simulation& simulation() const { return *sim_; }
+  /// Records into `dir` from the initial state on (prepare_output_dir first).
+  /// Only before the first step: the files hold whole runs.
+  void record_to(const std::filesystem::path& dir, bool force, bool record_series = true);
+  bool recording() const;
+  /// Called now and after every step.
+  void on_step(std::function<void(const Simulation&)> fn);
+  /// One step, then statistics, recording and on_step. A SimulationFault is
+  /// remembered (fault()) and rethrown; the state stays at the last good step.
+  void step();
+  /// The scenario's end reached, or a fault.
+  bool done() const;
+  /// The SimulationFault message, "" if none.
+  const std::string& fault() const { return fault_; }
+  /// The result and summary of the steps so far; writes the end-of-run files
+  /// if recording (timing.json: wall time since construction, `threads`). At most once.
+  RunResult finish(RunStatus status, std::string message, int threads);
+  bool finished() const { return finished_; }
+
+ private:
+  void observe();
+
+  std::chrono::steady_clock::time_point start_;
+  std::unique_ptr<Simulation> sim_;
+  std::unique_ptr<MetricsSummary> stats_;
+  std::unique_ptr<RunRecorder> recorder_;
+  std::function<void(const Simulation&)> on_step_;
+  std::string fault_;
+  bool finished_ = false;
+};
+
+/// Steps `run` from where it is to the scenario's end (or until options.stop,
+/// or a fault) and finishes it. Of the options it uses stop, quiet and threads
+/// (for timing.json); the rest are the session's.
+RunResult run_to_end(RunSession& run, const RunOptions& options);
 
 /// Refuses (InputError) a directory that exists, is not empty and !force;
 /// creates it otherwise.
