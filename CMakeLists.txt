@@ -17,6 +17,7 @@ option(STARLING_BUILD_BENCH "Build the Google Benchmark targets in bench/ (needs
 option(STARLING_MPI "Build the MPI driver of `starling sweep` (needs libopenmpi-dev)" OFF)
 option(STARLING_TSAN "Build with ThreadSanitizer (clang; scripts/tsan)" OFF)
 option(STARLING_FUZZ "Build the libFuzzer targets (needs clang); instruments all of Starling" OFF)
+option(STARLING_BUILD_PYTHON "Build the `starling` Python module into build/python/ when pybind11 is found" ON)
 
 find_package(PkgConfig REQUIRED)
 # Double-precision Bullet: the .pc file adds -DBT_USE_DOUBLE_PRECISION, which must match the library.
@@ -56,6 +57,9 @@ if(STARLING_BUILD_RENDER)
 endif()
 add_subdirectory(src/cli)      # the `starling` executable
 add_subdirectory(bench)        # benchmarks; bench/CMakeLists.txt honours STARLING_BUILD_BENCH
+if(STARLING_BUILD_PYTHON)
+  add_subdirectory(python)     # the `starling` Python package (docs/PYTHON.md), if pybind11 is found
+endif()
 if(STARLING_FUZZ)
   add_subdirectory(fuzz)       # libFuzzer targets
 endif()
