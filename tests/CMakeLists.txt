@@ -5,6 +5,7 @@ include(GoogleTest)
 #   unit        tests/unit/<module>/*_test.cpp, mirroring src/ (fast)
 #   integration tests/integration/*_test.cpp, end-to-end runs of the CLI
 #   paper       tests/paper/*_test.cpp, the paper's claims over several seeds (ctest -L paper)
+#   python      python/tests/ with pytest (registered in python/CMakeLists.txt)
 function(starling_test_suite name dir label)
   file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*_test.cpp)
   if(NOT sources)
