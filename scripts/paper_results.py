@@ -6,7 +6,8 @@ starling calibrated, olfati_saber, plus the labelled sensitivity variants) and
 each sensor (raycast, oracle), runs `starling run` over several seeds and
 tabulates the numbers of each run's summary.json (mean and spread over the
 seeds), together with the order parameter over the avoidance window read from
-metrics.csv. Python 3 standard library only.
+metrics.csv with starling.read_run (the Python package of the same build,
+<build>/python, found from --bin).
 
     python3 scripts/paper_results.py                      # build/, seeds 1-5, 2 jobs
     python3 scripts/paper_results.py --bin build-ctl/src/cli/starling --seeds 1 2 3 4 5 --jobs 2
@@ -14,9 +15,7 @@ metrics.csv. Python 3 standard library only.
 
 import argparse
 import concurrent.futures
-import csv
 import datetime
-import json
 import math
 import os
 import pathlib
@@ -54,14 +53,14 @@ def run_one(binary, scenario, controller, sets, sensor, seed, out_dir):
     for s in sets:
         cmd += ["--set", s]
     subprocess.run(cmd, check=True)
-    summary = json.loads((out / "summary.json").read_text())
+    import starling  # from the build of --bin (main() puts it on sys.path)
+
+    recorded = starling.read_run(out)
+    summary = recorded.summary
     # Order over the avoidance window: recorded samples with a UAV within
     # sensor range (15 m) of an obstacle surface.
-    window = []
-    with open(out / "metrics.csv", newline="") as f:
-        for row in csv.DictReader(f):
-            if float(row["min_obstacle_clearance"]) <= 15.0:
-                window.append(float(row["order"]))
+    m = recorded.metrics
+    window = m.order[m.min_obstacle_clearance <= 15.0].tolist()
     (out / "trajectory.csv").unlink(missing_ok=True)  # large, and not needed here
     return {
         "safety_min": summary["safety"]["min"],
@@ -76,7 +75,7 @@ def run_one(binary, scenario, controller, sets, sensor, seed, out_dir):
         "obstacle_contact_steps": summary["contacts"]["obstacle_contact_steps"],
         "uav_pair_contacts": summary["contacts"]["uav_pair_contacts_total"],
         "complete": summary["complete"],
-        "wall_seconds": json.loads((out / "timing.json").read_text())["wall_seconds"],
+        "wall_seconds": recorded.timing["wall_seconds"],
     }
 
 
@@ -127,6 +126,7 @@ def main():
     args = ap.parse_args()
     scenarios, sensors = args.scenarios, args.sensors
     binary = pathlib.Path(args.bin).resolve()
+    sys.path.insert(0, str(binary.parents[2] / "python"))  # <build>/src/cli/starling -> <build>/python
     out_dir = pathlib.Path(args.out_dir)
     configs = CONFIGS + ([] if args.no_variants else VARIANTS)
 
