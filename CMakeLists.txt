@@ -57,9 +57,6 @@ if(STARLING_BUILD_RENDER)
 endif()
 add_subdirectory(src/cli)      # the `starling` executable
 add_subdirectory(bench)        # benchmarks; bench/CMakeLists.txt honours STARLING_BUILD_BENCH
-if(STARLING_BUILD_PYTHON)
-  add_subdirectory(python)     # the `starling` Python package (docs/PYTHON.md), if pybind11 is found
-endif()
 if(STARLING_FUZZ)
   add_subdirectory(fuzz)       # libFuzzer targets
 endif()
@@ -67,4 +64,10 @@ endif()
 if(STARLING_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+
+# The `starling` Python package (docs/PYTHON.md), if pybind11 is found; after enable_testing()
+# so that its pytest suite is registered.
+if(STARLING_BUILD_PYTHON)
+  add_subdirectory(python)     # the `starling` Python package (docs/PYTHON.md), if pybind11 is found
 endif()

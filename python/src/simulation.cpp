@@ -57,9 +57,11 @@ py::array_t<double> vec3(const Vec3& v) {
 /// A NumPy array of str (like the CSV's text columns).
 template <class F>
 py::object strings(std::size_t n, F&& value) {
-  py::list l;
-  for (std::size_t i = 0; i < n; ++i) l.append(py::str(std::string(value(i))));
-  return py::module_::import("numpy").attr("array")(l, "dtype"_a = "U");
+  // numpy.array, looked up once (kept alive for the interpreter's lifetime on purpose).
+  static const py::object* array = new py::object(py::module_::import("numpy").attr("array"));
+  py::list l(n);
+  for (std::size_t i = 0; i < n; ++i) l[i] = py::str(std::string(value(i)));
+  return (*array)(l, "dtype"_a = "U");
 }
 
 }  // namespace
