@@ -31,10 +31,10 @@ def cli(exe, out):
 def python_steps(out):
     import starling
 
+    start = time.perf_counter()  # as timing.json: from building the simulation on
     sim = starling.Simulation(SCENARIO, threads=1)
     if out:
         sim.record(out, force=True)
-    start = time.perf_counter()
     while not sim.done:
         sim.step()
     sim.run()
