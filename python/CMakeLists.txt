@@ -1,14 +1,32 @@
 # The `starling` Python package (docs/PYTHON.md): the pybind11 extension
 # starling._starling and the pure-Python modules beside it, assembled in
 # build/python/starling/ so that PYTHONPATH=build/python finds it.
+# An instrumented core cannot be loaded by the system's (uninstrumented) interpreter.
+if(STARLING_SANITIZE OR STARLING_TSAN OR STARLING_FUZZ)
+  message(STATUS "Python package: off in sanitizer and fuzzing builds")
+  return()
+endif()
+# The Debian packages (numpy, pandas) belong to the system's python3; another
+# python3 first on PATH (pyenv, conda) may lack them, so the first python3 on
+# PATH that imports numpy is taken, unless -DPython3_EXECUTABLE names one.
+function(starling_python_has_numpy result candidate)
+  execute_process(COMMAND ${candidate} -c "import numpy" RESULT_VARIABLE rc OUTPUT_QUIET ERROR_QUIET)
+  if(NOT rc EQUAL 0)
+    set(${result} FALSE PARENT_SCOPE)
+  endif()
+endfunction()
+if(NOT Python3_EXECUTABLE)
+  find_program(STARLING_PYTHON3 NAMES python3 VALIDATOR starling_python_has_numpy)
+  if(STARLING_PYTHON3)
+    set(Python3_EXECUTABLE ${STARLING_PYTHON3} CACHE FILEPATH "The python3 the package is built for")
+  endif()
+endif()
 find_package(Python3 COMPONENTS Interpreter Development.Module)
 find_package(pybind11 CONFIG QUIET)
 if(NOT Python3_FOUND OR NOT pybind11_FOUND)
   message(STATUS "Python package: off (needs python3-dev and python3-pybind11; scripts/setup installs them)")
   return()
 endif()
-# The Debian packages (numpy, pandas) belong to the system's python3; another
-# python3 first on PATH (pyenv, conda) may lack them: say so, and build nothing.
 execute_process(COMMAND ${Python3_EXECUTABLE} -c "import numpy" RESULT_VARIABLE numpy_missing OUTPUT_QUIET ERROR_QUIET)
 if(numpy_missing)
   message(WARNING "Python package: off, ${Python3_EXECUTABLE} cannot import numpy; "
