@@ -1,5 +1,14 @@
 """A run from Python writes the files of the same `starling run`, byte for byte."""
 
+import json
+import signal
+import subprocess
+import sys
+import textwrap
+import time
+
+import pytest
+
 import starling
 from conftest import RUN_FILES, cli_run, scenario_path
 
@@ -8,15 +17,40 @@ def same_files(a, b):
     return {f: (a / f).read_bytes() == (b / f).read_bytes() for f in RUN_FILES}
 
 
-def test_run_matches_the_cli_byte_for_byte(tmp_path):
-    cli_run("obstacle_dense", tmp_path / "cli", "--set", "duration=2", "--controller", "olfati_saber", "--seed", "5",
-            "--threads", "1")
+@pytest.mark.parametrize("controller, sensor", [("olfati_saber", None), ("starling", "oracle")])
+def test_run_matches_the_cli_byte_for_byte(tmp_path, controller, sensor):
+    args = ["--set", "duration=2", "--controller", controller, "--seed", "5", "--threads", "1"]
+    cli_run("obstacle_dense", tmp_path / "cli", *args, *(["--sensor", sensor] if sensor else []))
     scenario = starling.load_scenario(scenario_path("obstacle_dense"), {"duration": 2})
-    sim = starling.Simulation(scenario, seed=5, controller="olfati_saber", threads=2)  # threads change nothing
+    sim = starling.Simulation(scenario, seed=5, controller=controller, sensor=sensor, threads=2)  # threads change nothing
     summary = sim.run(out=str(tmp_path / "py"))
     assert same_files(tmp_path / "cli", tmp_path / "py") == {f: True for f in RUN_FILES}
-    assert summary["complete"] and summary["seed"] == 5 and summary["controller"] == "olfati_saber"
+    assert summary["complete"] and summary["seed"] == 5 and summary["controller"] == controller
+    assert summary["sensor"] == (sensor or "raycast")
     assert summary["steps"] == 80 and sim.done and sim.t == 2.0
+    assert summary == json.loads((tmp_path / "py" / "summary.json").read_text()) == sim.summary
+    with pytest.raises(RuntimeError, match="finished"):
+        sim.step()
+
+
+def test_ctrl_c_finishes_the_files_then_raises_keyboard_interrupt(tmp_path):
+    out = tmp_path / "run"
+    child = subprocess.Popen([sys.executable, "-c", textwrap.dedent(f"""
+        import starling, sys
+        sim = starling.Simulation({scenario_path("obstacle_dense")!r}, threads=1)
+        print("started", flush=True)
+        try:
+            sim.run(out={str(out)!r})
+        except KeyboardInterrupt:
+            print("interrupted", flush=True)
+        """)], stdout=subprocess.PIPE, text=True)
+    assert child.stdout.readline() == "started\n"
+    time.sleep(0.5)
+    child.send_signal(signal.SIGINT)
+    assert child.stdout.read() == "interrupted\n" and child.wait(timeout=60) == 0
+    summary = json.loads((out / "summary.json").read_text())
+    assert summary["status"] == "interrupted" and not summary["complete"] and 0 < summary["simulated_seconds"] < 40
+    assert starling.read_run(out).metrics.t.iloc[-1] <= summary["simulated_seconds"]
 
 
 def test_stepping_by_hand_records_the_same_run(tmp_path):
