@@ -11,7 +11,7 @@ the spaces are plain Box descriptions with the same shape, bounds and sample().
 
 import numpy as np
 
-from .scenario import load_scenario
+from .scenario import load_scenario, yaml_value
 from .simulation import Simulation
 from . import _starling
 
@@ -99,7 +99,7 @@ class ParallelSwarmEnv:
             scenario = load_scenario(scenario, overrides)
         elif overrides:
             scenario = load_scenario(scenario.path, list(scenario.overrides) +
-                                     [f"{k}={v}" for k, v in _as_text(overrides).items()])
+                                     [f"{k}={yaml_value(v)}" for k, v in overrides.items()])
         if steps_per_action < 1:
             raise ValueError(f"steps_per_action={steps_per_action}: expected an integer >= 1")
         self.scenario = scenario
@@ -224,8 +224,3 @@ class ParallelSwarmEnv:
         slots[: len(order), 6] = 1.0
         parts.append(slots.ravel())
         return np.concatenate(parts)
-
-
-def _as_text(overrides):
-    from .scenario import yaml_value
-    return {k: yaml_value(v) for k, v in overrides.items()}

@@ -71,7 +71,8 @@ def read_run(dir):
     dir = os.fspath(dir)
     _starling._check_run_dir(dir)  # every check of the C++ reader, before anything is built
     summary = _starling._read_summary(os.path.join(dir, "summary.json"))
-    scenario = _starling._yaml_to_python(open(os.path.join(dir, "scenario.yaml"), encoding="utf-8").read())
+    with open(os.path.join(dir, "scenario.yaml"), encoding="utf-8") as f:
+        scenario = _starling._yaml_to_python(f.read())
     timing_file = os.path.join(dir, "timing.json")
     timing = None
     if os.path.exists(timing_file):

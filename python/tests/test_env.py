@@ -104,6 +104,19 @@ def test_the_reward_can_be_replaced():
     assert set(rewards.values()) == {7.0}
 
 
+def test_a_loaded_scenario_takes_more_overrides():
+    import starling
+    env = ParallelSwarmEnv(starling.load_scenario(scenario_path("dynamic_threat"), {"swarm.count": 3}),
+                           overrides={"duration": 0.25}, steps_per_action=5)
+    env.reset()
+    steps = 0
+    while env.agents:
+        env.step({})
+        steps += 1
+    assert env.max_num_agents == 3 and steps == 2  # 10 steps of dt, 5 per action
+    assert env.scenario.overrides == ["swarm.count=3", "duration=0.25"]
+
+
 def test_step_before_reset_is_refused():
     with pytest.raises(RuntimeError, match="reset"):
         make().step({})

@@ -35,19 +35,20 @@ def test_run_matches_the_cli_byte_for_byte(tmp_path, controller, sensor):
 
 def test_ctrl_c_finishes_the_files_then_raises_keyboard_interrupt(tmp_path):
     out = tmp_path / "run"
-    child = subprocess.Popen([sys.executable, "-c", textwrap.dedent(f"""
-        import starling, sys
+    script = textwrap.dedent(f"""
+        import starling
         sim = starling.Simulation({scenario_path("obstacle_dense")!r}, threads=1)
         print("started", flush=True)
         try:
             sim.run(out={str(out)!r})
         except KeyboardInterrupt:
             print("interrupted", flush=True)
-        """)], stdout=subprocess.PIPE, text=True)
-    assert child.stdout.readline() == "started\n"
-    time.sleep(0.5)
-    child.send_signal(signal.SIGINT)
-    assert child.stdout.read() == "interrupted\n" and child.wait(timeout=60) == 0
+        """)
+    with subprocess.Popen([sys.executable, "-c", script], stdout=subprocess.PIPE, text=True) as child:
+        assert child.stdout.readline() == "started\n"
+        time.sleep(0.5)
+        child.send_signal(signal.SIGINT)
+        assert child.stdout.read() == "interrupted\n" and child.wait(timeout=60) == 0
     summary = json.loads((out / "summary.json").read_text())
     assert summary["status"] == "interrupted" and not summary["complete"] and 0 < summary["simulated_seconds"] < 40
     assert starling.read_run(out).metrics.t.iloc[-1] <= summary["simulated_seconds"]
