@@ -81,13 +81,17 @@ std::string scenario_to_yaml(const Scenario& s) {
   out << YAML::Key << "name" << YAML::Value << YAML::DoubleQuoted << s.name;
   out << YAML::Key << "seed" << YAML::Value << s.seed;
   out << YAML::Key << "duration" << YAML::Value << format_double(s.duration);
-  out << YAML::Key << "dt" << YAML::Value << format_double(s.dt);
-  out << YAML::Key << "record_every" << YAML::Value << s.record_every;
-  out << YAML::Key << "safety_margin" << YAML::Value << format_double(s.safety_margin);
-  out << YAML::Key << "virtual_zone_clearance" << YAML::Value << format_double(s.virtual_zone_clearance);
+  Scenario copy = s;  // the visitors take non-const references
+  {
+    YamlParamWriter w(out);
+    copy.visit_settings(w);
+  }
 
   out << YAML::Key << "swarm" << YAML::Value << YAML::BeginMap;
-  out << YAML::Key << "count" << YAML::Value << s.swarm.count;
+  {
+    YamlParamWriter w(out);
+    copy.swarm.visit(w);
+  }
   SwarmInit init = s.swarm.init;
   emit_params(out, "init", init);
   out << YAML::EndMap;

@@ -38,7 +38,9 @@ struct SwarmInit {
 
 struct SwarmConfig {
   int count = 50;
-  SwarmInit init;
+  SwarmInit init;  ///< its own section, `swarm.init`
+
+  void visit(ParamVisitor& v);
 };
 
 struct Scenario {
@@ -64,6 +66,9 @@ struct Scenario {
 
   /// Number of integration steps: duration / dt, exact by validation.
   std::int64_t step_count() const;
+  /// The top-level numbers with defaults (dt, record_every, safety_margin,
+  /// virtual_zone_clearance); name, seed and the required duration are read apart.
+  void visit_settings(ParamVisitor& v);
 };
 
 /// Sets the defaults of the sensor, gnss, radio and wind sections to a preset
