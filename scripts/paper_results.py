@@ -4,9 +4,10 @@
 For each paper scenario, each controller configuration (starling literal,
 starling calibrated, olfati_saber, plus the labelled sensitivity variants) and
 each sensor (raycast, oracle), runs `starling run` over several seeds and
-tabulates the numbers of each run's summary.json (mean and spread over the
-seeds), together with the order parameter over the avoidance window read from
-metrics.csv. Python 3 standard library only.
+tabulates each run's comparison statistics as `starling stats` prints them
+(mean and spread over the seeds): the summary.json numbers and the order
+parameter over the avoidance window, computed by the same C++ code that judges
+the claims in `starling compare`. Python 3 standard library only.
 
     python3 scripts/paper_results.py                      # build/, seeds 1-5, 2 jobs
     python3 scripts/paper_results.py --bin build-ctl/src/cli/starling --seeds 1 2 3 4 5 --jobs 2
@@ -14,7 +15,6 @@ metrics.csv. Python 3 standard library only.
 
 import argparse
 import concurrent.futures
-import csv
 import datetime
 import json
 import math
@@ -39,8 +39,8 @@ CONFIGS = [
     ("olfati_saber", "olfati_saber", []),
 ]
 VARIANTS = [
-    ("calibrated, c5 = 8 (A11 larger gain)", "starling", ["controller.profile=calibrated", "controller.c5=8"]),
-    ("calibrated, position_form per_metre (A2)", "starling",
+    ("calibrated, c5 = 8 (larger evasion gain)", "starling", ["controller.profile=calibrated", "controller.c5=8"]),
+    ("calibrated, position_form per_metre", "starling",
      ["controller.profile=calibrated", "controller.position_form=per_metre"]),
     ("calibrated, vehicle.rear_command_turn (extension)", "starling",
      ["controller.profile=calibrated", "vehicle.rear_command_turn=true"]),
@@ -55,26 +55,23 @@ def run_one(binary, scenario, controller, sets, sensor, seed, out_dir):
         cmd += ["--set", s]
     subprocess.run(cmd, check=True)
     summary = json.loads((out / "summary.json").read_text())
-    # Order over the avoidance window: recorded samples with a UAV within
-    # sensor range (15 m) of an obstacle surface.
-    window = []
-    with open(out / "metrics.csv", newline="") as f:
-        for row in csv.DictReader(f):
-            if float(row["min_obstacle_clearance"]) <= 15.0:
-                window.append(float(row["order"]))
+    # The comparison statistics as `starling compare` computes them, avoidance window included
+    # (docs/REPORTS.md): one definition, in the C++ code, not another one here.
+    stats = json.loads(subprocess.run([str(binary), "stats", str(out)], check=True, capture_output=True,
+                                      text=True).stdout)["runs"][0]["metrics"]
     (out / "trajectory.csv").unlink(missing_ok=True)  # large, and not needed here
     return {
-        "safety_min": summary["safety"]["min"],
-        "clearance_min": summary["min_obstacle_clearance"]["min"],
-        "uav_distance_min": summary["min_uav_distance"]["min"],
-        "order_mean": summary["order"]["mean"],
-        "order_min": summary["order"]["min"],
-        "window_order_mean": statistics.fmean(window) if window else float("nan"),
-        "window_order_min": min(window) if window else float("nan"),
-        "final_tracking": summary["final"]["tracking_error"],
-        "uavs_in_zone": summary["contacts"]["uavs_ever_in_obstacle_zone"],
+        "safety_min": stats["safety.min"],
+        "clearance_min": stats["min_obstacle_clearance.min"],
+        "uav_distance_min": stats["min_uav_distance.min"],
+        "order_mean": stats["order.mean"],
+        "order_min": stats["order.min"],
+        "window_order_mean": stats["avoidance.order_mean"],
+        "window_order_min": stats["avoidance.order_min"],
+        "final_tracking": stats["final.tracking_error"],
+        "uavs_in_zone": stats["contacts.uavs_ever_in_obstacle_zone"],
         "obstacle_contact_steps": summary["contacts"]["obstacle_contact_steps"],
-        "uav_pair_contacts": summary["contacts"]["uav_pair_contacts_total"],
+        "uav_pair_contacts": stats["contacts.uav_pair_contacts_total"],
         "complete": summary["complete"],
         "wall_seconds": json.loads((out / "timing.json").read_text())["wall_seconds"],
     }
@@ -153,14 +150,14 @@ def main():
         "",
         "Each cell is the mean ± sample standard deviation over seeds " + ", ".join(map(str, args.seeds)) +
         " of the per-run value in `summary.json` (minima and means over every step). "
-        "*Avoidance* order is over the recorded samples (every `record_every` steps) in which some UAV is within "
-        "the sensor range (15 m) of an obstacle surface (ground truth), which excludes the initial transient; the "
-        "whole-run minimum order is the random initial state. *Min safety* is 1 - (UAVs whose body touches an "
-        "obstacle zone) / n (Decision 8); *contacts* are summed over steps. Raycast and oracle rows of the same "
+        "*Avoidance* order is over each run's avoidance window (docs/REPORTS.md: from the first to the last "
+        "recorded sample in which some UAV is within sensor range of an obstacle surface, ground truth), which "
+        "excludes the initial transient; the whole-run minimum order is the random initial state. *Min safety* is 1 - (UAVs whose body touches an "
+        "obstacle zone) / n (docs/MODEL.md, World and contacts); *contacts* are summed over steps. Raycast and oracle rows of the same "
         "configuration are adjacent.",
         "",
         "The configurations: `starling literal` and `starling calibrated` are the two presets "
-        "(docs/MODEL.md, Controllers); `olfati_saber` is the baseline with the spec's §5.4 parameters. "
+        "(docs/MODEL.md, Controllers); `olfati_saber` is the baseline with its documented defaults (docs/MODEL.md, `olfati_saber`). "
         "The sensitivity variants below the line change one documented switch of the calibrated preset; "
         "they are not presets and not what the claims are tested on.",
         "",

@@ -4,35 +4,25 @@
 #include <vector>
 
 #include "starling/common/errors.hpp"
-#include "starling/record/run_recorder.hpp"
-#include "starling/report/csv_reader.hpp"
-#include "starling/report/run_summary.hpp"
+#include "starling/report/run_dir.hpp"
 #include "starling/render/snapshot_from_simulation.hpp"
-#include "starling/scenario/load_scenario.hpp"
 
 namespace starling::render {
 
 namespace {
 
-using report::CsvReader;
+using report::RunCsv;
 
-/// A run file read through the shared strict reader, with a one-row look-ahead.
+/// A run file read through the shared run-directory reader, with a one-row look-ahead.
 struct CsvStream {
-  CsvReader in;
+  RunCsv in;
   bool has_row;
-  CsvStream(const std::filesystem::path& file, std::vector<std::string> columns)
-      : in(checked(file), std::move(columns)), has_row(in.next()) {}
+  CsvStream(const report::RunDir& dir, const char* file, std::span<const schema::Column> columns)
+      : in(dir, file, columns), has_row(in.next()) {}
   void advance() { has_row = in.next(); }
-  std::string_view t_text() const { return in.text(0); }
+  std::string_view t_text() const { return in.text("t"); }
   /// Fails at the current row, or after the last line when the file has ended.
-  [[noreturn]] void fail(const std::string& what) const { in.fail(what); }
-
-  static const std::filesystem::path& checked(const std::filesystem::path& file) {
-    std::error_code ec;
-    if (!std::filesystem::is_regular_file(file, ec))
-      throw InputError(file.string() + ": missing (is this a run directory written by `starling run`?)");
-    return file;
-  }
+  [[noreturn]] void fail(const std::string& what) const { in.reader().fail(what); }
 };
 
 Mode parse_mode(const CsvStream& csv, std::string_view s) {
@@ -44,70 +34,63 @@ Mode parse_mode(const CsvStream& csv, std::string_view s) {
 }  // namespace
 
 struct RecordedRun::Impl {
-  Scenario scenario;
-  nlohmann::json summary;  // read for its checks: format version, fields
+  report::RunDir dir;
+  std::vector<schema::Column> metric_columns = schema::metrics_columns();
   CsvStream trajectory, leader, obstacles, metrics;
 
-  explicit Impl(const std::filesystem::path& dir)
-      : scenario(load(dir / "scenario.yaml")),
-        summary(report::read_run_summary(dir / "summary.json")),
-        trajectory(dir / "trajectory.csv", {"t", "id", "x", "y", "h", "psi", "V", "hdot", "mode"}),
-        leader(dir / "leader.csv", {"t", "x", "y", "h"}),
-        obstacles(dir / "obstacles.csv", {"t", "id", "x", "y", "h"}),
-        metrics(dir / "metrics.csv", {"t", "order", "safety"}) {
+  explicit Impl(const std::filesystem::path& path)
+      : dir(report::open_run_dir(path)),
+        trajectory(dir, "trajectory.csv", schema::kTrajectoryColumns),
+        leader(dir, "leader.csv", schema::kLeaderColumns),
+        obstacles(dir, "obstacles.csv", schema::kObstacleColumns),
+        metrics(dir, "metrics.csv", metric_columns) {
     if (!trajectory.has_row)
-      throw InputError((dir / "trajectory.csv").string() + ": no samples (expected at least the t = 0 rows)");
-  }
-
-  static Scenario load(const std::filesystem::path& file) {
-    std::error_code ec;
-    if (!std::filesystem::is_regular_file(file, ec))
-      throw InputError(file.string() + ": missing (is this a run directory written by `starling run`?)");
-    return load_scenario(file.string());
+      throw InputError((path / "trajectory.csv").string() + ": no samples (expected at least the t = 0 rows)");
   }
 };
 
 RecordedRun::RecordedRun(const std::filesystem::path& run_dir) : impl_(std::make_unique<Impl>(run_dir)) {}
 RecordedRun::~RecordedRun() = default;
 
-const Scenario& RecordedRun::scenario() const { return impl_->scenario; }
+const Scenario& RecordedRun::scenario() const { return impl_->dir.scenario; }
 
 bool RecordedRun::next(SceneSnapshot& out) {
   Impl& r = *impl_;
   if (!r.trajectory.has_row) return false;
   // Every file's rows of one sample carry the same t text (same formatter).
   const std::string t_text(r.trajectory.t_text());
-  const double t = r.trajectory.in.number(0);
+  const double t = r.trajectory.in.number("t");
+  const Scenario& scenario = r.dir.scenario;
 
   out = SceneSnapshot{};
   out.t = t;
-  out.scenario = r.scenario.name;
-  out.controller = std::string(r.scenario.controller.type());
+  out.scenario = scenario.name;
+  out.controller = std::string(scenario.controller.type());
   for (; r.trajectory.has_row && r.trajectory.t_text() == t_text; r.trajectory.advance()) {
-    const CsvReader& c = r.trajectory.in;
-    if (c.number(1) != static_cast<double>(out.uavs.size()))
-      c.fail("expected UAV id " + std::to_string(out.uavs.size()) + " (rows of a sample are ordered by id)");
-    out.uavs.push_back({{c.number(2), c.number(3), c.number(4)}, c.number(5), c.number(6), c.number(7),
-                        parse_mode(r.trajectory, c.text(8))});
+    const RunCsv& c = r.trajectory.in;
+    if (c.number("id") != static_cast<double>(out.uavs.size()))
+      r.trajectory.fail("expected UAV id " + std::to_string(out.uavs.size()) + " (rows of a sample are ordered by id)");
+    out.uavs.push_back({{c.number("x"), c.number("y"), c.number("h")}, c.number("psi"), c.number("V"),
+                        c.number("hdot"), parse_mode(r.trajectory, c.text("mode"))});
   }
 
   if (!r.leader.has_row || r.leader.t_text() != t_text) r.leader.fail("expected the leader sample at t = " + t_text);
-  out.leader = Vec3(r.leader.in.number(1), r.leader.in.number(2), r.leader.in.number(3));
+  out.leader = Vec3(r.leader.in.number("x"), r.leader.in.number("y"), r.leader.in.number("h"));
   r.leader.advance();
 
   if (!r.metrics.has_row || r.metrics.t_text() != t_text) r.metrics.fail("expected the metrics sample at t = " + t_text);
-  out.order = r.metrics.in.number(1);
-  out.safety = r.metrics.in.number(2);
+  out.order = r.metrics.in.number("order");
+  out.safety = r.metrics.in.number("safety");
   r.metrics.advance();
 
   // Shapes from the scenario, positions as recorded.
-  out.obstacles = obstacle_views(r.scenario.obstacles, t);
+  out.obstacles = obstacle_views(scenario.obstacles, t);
   for (std::size_t k = 0; k < out.obstacles.size(); ++k, r.obstacles.advance()) {
-    const CsvReader& c = r.obstacles.in;
-    if (!r.obstacles.has_row || r.obstacles.t_text() != t_text || c.text(1) != std::to_string(k))
-      c.fail("expected obstacle " + std::to_string(k) + " at t = " + t_text);
+    const RunCsv& c = r.obstacles.in;
+    if (!r.obstacles.has_row || r.obstacles.t_text() != t_text || c.text("id") != std::to_string(k))
+      r.obstacles.fail("expected obstacle " + std::to_string(k) + " at t = " + t_text);
     Vec3& centre = out.obstacles[k].center;
-    centre = {c.number(2), c.number(3), out.obstacles[k].shape == ShapeType::cylinder ? centre.z() : c.number(4)};
+    centre = {c.number("x"), c.number("y"), out.obstacles[k].shape == ShapeType::cylinder ? centre.z() : c.number("h")};
   }
   return true;
 }

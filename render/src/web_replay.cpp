@@ -13,8 +13,7 @@
 #include "starling/render/mesh.hpp"
 #include "starling/render/recorded_run.hpp"
 #include "starling/report/csv_table.hpp"
-#include "starling/report/run_data.hpp"
-#include "starling/report/run_summary.hpp"
+#include "starling/report/run_dir.hpp"
 
 // Layout of the JSON (read by assets/web/view_data.js):
 //   run        names and settings (scenario, controller, dt, sample period, every, ...)
@@ -34,6 +33,9 @@ namespace starling::render {
 namespace {
 
 constexpr int kQuantSteps = 65534;  // Int16 codes -32767..32767
+
+/// The metrics.csv columns the page plots.
+const std::vector<std::string> kPlotted = {"t", "order", "safety", "tracking_error", "min_obstacle_clearance"};
 
 double rounded(double v, double unit) { return std::isfinite(v) ? std::round(v / unit) * unit : v; }
 
@@ -58,7 +60,7 @@ std::string read_whole(const std::filesystem::path& file) {
 nlohmann::json plot_metrics(const report::CsvTable& m) {
   const std::size_t stride = std::max<std::size_t>(1, (m.rows() + kMaxPlotPoints - 1) / kMaxPlotPoints);
   nlohmann::json out = nlohmann::json::object();
-  for (const char* name : {"t", "order", "safety", "tracking_error", "min_obstacle_clearance"}) {
+  for (const std::string& name : kPlotted) {
     const auto& col = m.num(name);
     nlohmann::json values = nlohmann::json::array();
     for (std::size_t k = 0; k < col.size(); k += stride) values.push_back(rounded(col[k], 1e-4));
@@ -113,16 +115,13 @@ std::string base64(const void* data, std::size_t bytes) {
 }
 
 WebReplayData encode_web_replay(const std::filesystem::path& run_dir, const WebReplayOptions& options) {
-  std::error_code ec;
-  if (!std::filesystem::is_directory(run_dir, ec))
-    throw InputError(run_dir.string() + ": not a directory (expected a run directory written by `starling run`)");
+  const report::RunDir dir = report::open_run_dir(run_dir);
   const TriangleMesh mesh = load_obj_mesh(options.uav_mesh);
   WebReplayData out;
   nlohmann::json& j = out.json;
   j["format"] = 1;
-  j["summary"] = report::read_run_summary(run_dir / "summary.json");
-  const report::CsvTable metrics = report::read_csv_table(
-      run_dir / "metrics.csv", {"t", "order", "safety", "tracking_error", "min_obstacle_clearance"});
+  j["summary"] = dir.summary;
+  const report::CsvTable metrics = report::read_csv_table(dir.file("metrics.csv"), kPlotted);
   j["metrics"] = plot_metrics(metrics);
   const long long uav_count = j["summary"]["uav_count"].get<long long>();
 

@@ -24,5 +24,6 @@ void add_plot_command(CLI::App& app);
 void add_compare_command(CLI::App& app);
 void add_sweep_command(CLI::App& app);
 void add_view_command(CLI::App& app);
+void add_stats_command(CLI::App& app);
 
 }  // namespace starling::cli

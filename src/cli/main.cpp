@@ -28,6 +28,7 @@ int main(int argc, char** argv) {
   add_compare_command(app);
   add_sweep_command(app);
   add_view_command(app);
+  add_stats_command(app);
   try {
     app.parse(argc, argv);  // runs the chosen sub-command's callback
   } catch (const CLI::ParseError& e) {

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "starling/metrics/run_schema.hpp"
+
 namespace starling {
 
 void SeriesStats::add(double v) {
@@ -18,16 +20,10 @@ nlohmann::ordered_json json_number(double v) { return std::isfinite(v) ? nlohman
 
 void MetricsSummary::add(const Metrics& m, std::span<const std::uint8_t> in_zone) {
   if (series_.empty()) {
-    for (const char* name : {"order", "safety", "tracking_error", "altitude_error", "min_obstacle_clearance",
-                             "min_uav_distance", "obstacle_contacts", "uav_contacts", "virtual_zone_uavs", "evading",
-                             "following"})
-      series_.emplace_back(name, SeriesStats{});
+    for (const schema::MetricColumn& c : schema::kMetricSeries) series_.emplace_back(c.column.name, SeriesStats{});
     ever_in_zone_.assign(in_zone.size(), 0);
   }
-  const double values[] = {m.order, m.safety, m.tracking_error, m.altitude_error, m.min_obstacle_clearance,
-                           m.min_uav_distance, double(m.obstacle_contacts), double(m.uav_contacts),
-                           double(m.virtual_zone_uavs), double(m.evading), double(m.following)};
-  for (std::size_t k = 0; k < series_.size(); ++k) series_[k].second.add(values[k]);
+  for (std::size_t k = 0; k < series_.size(); ++k) series_[k].second.add(schema::kMetricSeries[k].value(m));
   obstacle_contact_steps_ += m.obstacle_contacts > 0;
   uav_contact_steps_ += m.uav_contacts > 0;
   obstacle_pair_total_ += m.obstacle_contacts;
@@ -49,18 +45,15 @@ nlohmann::ordered_json MetricsSummary::to_json() const {
     // Non-finite entries (a series that is +inf throughout, e.g. no obstacles) are written as null.
     j[name] = {{"min", json_number(s.min)}, {"mean", json_number(s.mean())}, {"max", json_number(s.max)}};
   }
-  j["contacts"] = {
-      {"obstacle_contact_steps", obstacle_contact_steps_},
-      {"obstacle_pair_contacts_total", obstacle_pair_total_},
-      {"uavs_ever_in_obstacle_zone", std::count(ever_in_zone_.begin(), ever_in_zone_.end(), 1)},
-      {"uav_contact_steps", uav_contact_steps_},
-      {"uav_pair_contacts_total", uav_pair_total_},
-  };
-  j["final"] = {{"t", last_.t},
-                {"order", last_.order},
-                {"safety", last_.safety},
-                {"tracking_error", last_.tracking_error},
-                {"altitude_error", last_.altitude_error}};
+  const std::int64_t contacts[] = {obstacle_contact_steps_, obstacle_pair_total_,
+                                   std::count(ever_in_zone_.begin(), ever_in_zone_.end(), 1), uav_contact_steps_,
+                                   uav_pair_total_};
+  static_assert(std::size(contacts) == std::size(schema::kSummaryContacts));
+  for (std::size_t k = 0; k < std::size(contacts); ++k)
+    j["contacts"][std::string(schema::kSummaryContacts[k].name)] = contacts[k];
+  j["final"]["t"] = last_.t;
+  for (std::string_view name : schema::kSummaryFinal)
+    j["final"][std::string(name)] = schema::find_metric(name)->value(last_);
   return j;
 }
 

@@ -2,6 +2,7 @@
 
 #include "starling/common/errors.hpp"
 #include "starling/common/number_format.hpp"
+#include "starling/metrics/run_schema.hpp"
 #include "starling/scenario/load_scenario.hpp"
 
 namespace starling {
@@ -27,10 +28,10 @@ RunRecorder::RunRecorder(const std::filesystem::path& dir, const Scenario& scena
   leader_.emplace(dir / "leader.csv");
   obstacles_.emplace(dir / "obstacles.csv");
   metrics_.emplace(dir / "metrics.csv");
-  trajectory_->write(std::string(kTrajectoryHeader) + "\n");
-  leader_->write(std::string(kLeaderHeader) + "\n");
-  obstacles_->write(std::string(kObstaclesHeader) + "\n");
-  metrics_->write(std::string(kMetricsHeader) + "\n");
+  trajectory_->write(schema::header(schema::kTrajectoryColumns) + "\n");
+  leader_->write(schema::header(schema::kLeaderColumns) + "\n");
+  obstacles_->write(schema::header(schema::kObstacleColumns) + "\n");
+  metrics_->write(schema::header(schema::metrics_columns()) + "\n");
 }
 
 std::string RunRecorder::trajectory_rows(const Simulation& sim) {
@@ -88,10 +89,10 @@ void RunRecorder::record(const Simulation& sim) {
   const Metrics& m = sim.metrics();
   line_.clear();
   append_double(line_, t);
-  for (double v : {m.order, m.safety, m.tracking_error, m.altitude_error, m.min_obstacle_clearance, m.min_uav_distance})
-    field(line_, v);
-  for (int v : {m.obstacle_contacts, m.uav_contacts, m.virtual_zone_uavs, m.evading, m.following})
-    line_ += ',' + std::to_string(v);
+  for (const schema::MetricColumn& c : schema::kMetricSeries) {
+    if (c.real) field(line_, m.*c.real);
+    else line_ += ',' + std::to_string(m.*c.count);
+  }
   line_ += '\n';
   metrics_->write(line_);
 }

@@ -239,12 +239,11 @@ SeriesRanges write_figure_data(const RunData& run, const Extent& extent, const s
   }
   {
     DataText d;
-    const MetricSeries& m = run.metrics;
-    for (std::size_t k = 0; k < m.t.size(); ++k) {
-      sT.add(m.t[k]), sOrder.add(m.order[k]), sE.add(m.tracking_error[k]), sEh.add(m.altitude_error[k]);
-      sSafety.add(m.safety[k]);
-      (d << m.t[k] << m.order[k] << m.safety[k] << m.tracking_error[k] << m.altitude_error[k]
-         << run.uav_count - m.evading[k] - m.following[k] << m.evading[k] << m.following[k])
+    for (const Metrics& m : run.metrics) {
+      sT.add(m.t), sOrder.add(m.order), sE.add(m.tracking_error), sEh.add(m.altitude_error);
+      sSafety.add(m.safety);
+      (d << m.t << m.order << m.safety << m.tracking_error << m.altitude_error
+         << run.uav_count - m.evading - m.following << m.evading << m.following)
           .end_line();
     }
     save(dir, tag, "metrics", d);
@@ -261,7 +260,8 @@ SeriesRanges write_figure_data(const RunData& run, const Extent& extent, const s
     save(dir, tag, "clear", d);
   }
 
-  const std::vector<double>& times = run.metrics.t;  // the recorded sample times
+  std::vector<double> times;  // the recorded sample times
+  for (const Metrics& m : run.metrics) times.push_back(m.t);
   DataText obs, zone, swept, path, surf;
   for (const ObstacleSpec& o : run.scenario.obstacles) {
     const Vec3 c0 = o.center_at(0.0);

@@ -399,7 +399,7 @@ std::string overlay_script(FigureId id, const std::vector<std::vector<PlotRun>>&
   double w0 = ranges.t1, w1 = 0, w_order = 1;
   for (const auto& group : groups)
     for (const PlotRun& r : group) {
-      const AvoidanceWindow w = avoidance_window(*r.run);
+      const AvoidanceWindow w = avoidance_window(r.run->metrics, r.run->scenario.sensor.range);
       if (!w.found) continue;
       any_window = true;
       w0 = std::min(w0, w.t0), w1 = std::max(w1, w.t1), w_order = std::min(w_order, w.order_min);

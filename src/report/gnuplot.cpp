@@ -36,30 +36,6 @@ std::string read_all(const std::filesystem::path& p) {
   return s.str();
 }
 
-/// Runs `exe script` with `dir` as working directory; returns the exit status
-/// (or -1 if it could not start) and leaves stderr in dir/<script>.stderr.
-int spawn_in(const std::string& exe, const std::filesystem::path& dir, const std::string& script) {
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
-  posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
-  // The stderr path is absolute: the order of chdir against open is then irrelevant.
-  const std::string err_path = (dir / (script + ".stderr")).string();
-  posix_spawn_file_actions_addopen(&actions, 2, err_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_addchdir_np(&actions, dir.c_str());
-  std::string arg0 = exe, arg1 = script;
-  char* argv[] = {arg0.data(), arg1.data(), nullptr};
-  pid_t pid = 0;
-  const int rc = posix_spawn(&pid, exe.c_str(), &actions, nullptr, argv, environ);
-  posix_spawn_file_actions_destroy(&actions);
-  if (rc != 0) return -1;
-  int status = 0;
-  while (::waitpid(pid, &status, 0) < 0)
-    if (errno != EINTR) return -1;
-  if (WIFEXITED(status)) return WEXITSTATUS(status);
-  return 128 + (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
-}
-
 }  // namespace
 
 std::string gnuplot_executable() {
@@ -79,6 +55,28 @@ std::string gnuplot_executable() {
     rest.remove_prefix(colon + 1);
   }
   throw GnuplotError(std::string("gnuplot not found on PATH: the figures are drawn by gnuplot; ") + kInstallHint);
+}
+
+int run_gnuplot_script(const std::string& exe, const std::filesystem::path& dir, const std::string& script) {
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
+  posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
+  // The stderr path is absolute: the order of chdir against open is then irrelevant.
+  const std::string err_path = (dir / (script + ".stderr")).string();
+  posix_spawn_file_actions_addopen(&actions, 2, err_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_addchdir_np(&actions, dir.c_str());
+  std::string arg0 = exe, arg1 = script;
+  char* argv[] = {arg0.data(), arg1.data(), nullptr};
+  pid_t pid = 0;
+  const int rc = posix_spawn(&pid, exe.c_str(), &actions, nullptr, argv, environ);
+  posix_spawn_file_actions_destroy(&actions);
+  if (rc != 0) return -1;
+  int status = 0;
+  while (::waitpid(pid, &status, 0) < 0)
+    if (errno != EINTR) return -1;
+  if (WIFEXITED(status)) return WEXITSTATUS(status);
+  return 128 + (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
 }
 
 ScratchDir::ScratchDir(const std::filesystem::path& parent, const std::string& name) {
@@ -121,7 +119,7 @@ void render_figures(const std::vector<FigureScript>& figures, const FigureSize& 
       << "set encoding utf8\n"
       << f.script << "\nunset output\n";
     write_file_atomically(scratch.path() / script, s.str());
-    const int status = spawn_in(exe, scratch.path(), script);
+    const int status = run_gnuplot_script(exe, scratch.path(), script);
     if (status != 0 || !std::filesystem::exists(scratch.path() / png)) {
       scratch.keep();
       std::string err = read_all(scratch.path() / (script + ".stderr"));

@@ -53,7 +53,7 @@ std::string seeds_text(const std::vector<std::uint64_t>& seeds) {
 }
 
 std::string metric_label(const MetricDef& m) {
-  return std::string(m.label) + (m.unit.empty() ? "" : " (" + std::string(m.unit) + ")");
+  return std::string(m.label) + (m.unit().empty() ? "" : " (" + std::string(m.unit()) + ")");
 }
 
 void scenario_section(Document& d, const ComparisonData& c) {

@@ -1,12 +1,11 @@
 #include "starling/sim/run_scenario.hpp"
 
-#include <unistd.h>
-
 #include <chrono>
 #include <cstdio>
 #include <optional>
 
 #include "starling/common/errors.hpp"
+#include "starling/common/progress_line.hpp"
 #include "starling/metrics/summary.hpp"
 #include "starling/record/run_recorder.hpp"
 #include "starling/sim/simulation.hpp"
@@ -17,35 +16,27 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
+/// Only runs longer than a second get progress: on a terminal one line
+/// rewritten twice a second.
 class Progress {
  public:
-  Progress(const Scenario& s, bool quiet)
-      : scenario_(s), quiet_(quiet), tty_(isatty(STDERR_FILENO) == 1), start_(Clock::now()), last_(start_) {}
-  /// Only runs longer than a second get progress: one line rewritten twice a
-  /// second on a terminal, a new line every 10 s otherwise (logs stay readable).
+  Progress(const Scenario& s, bool quiet) : scenario_(s), line_(quiet, 1.0, 0.5) {}
   void update(double t, bool final = false) {
-    if (quiet_ || (final && !shown_)) return;
-    const auto now = Clock::now();
-    const double elapsed = std::chrono::duration<double>(now - start_).count();
-    const double every = tty_ ? 0.5 : 10.0;
-    if (!final && (elapsed < 1.0 || std::chrono::duration<double>(now - last_).count() < every)) return;
-    last_ = now;
-    shown_ = true;
+    if (final ? !line_.shown() || line_.quiet() : !line_.due()) return;
+    const double elapsed = line_.elapsed();
     const double rtf = elapsed > 0 ? t / elapsed : 0.0;
     const double eta = rtf > 0 ? (scenario_.duration - t) / rtf : 0.0;
     // Two significant digits for slow runs (0.21x), whole numbers for fast ones (87x).
-    std::fprintf(stderr, "%s%s: t = %.1f / %.1f s (%3.0f%%), %.*fx real time, %.0f s left%s", tty_ ? "\r" : "",
-                 scenario_.name.c_str(), t, scenario_.duration, 100.0 * t / scenario_.duration, rtf < 10.0 ? 2 : 0, rtf, eta,
-                 tty_ && !final ? "   " : "\n");
-    std::fflush(stderr);
+    char text[512];
+    std::snprintf(text, sizeof text, "%s: t = %.1f / %.1f s (%3.0f%%), %.*fx real time, %.0f s left",
+                  scenario_.name.c_str(), t, scenario_.duration, 100.0 * t / scenario_.duration, rtf < 10.0 ? 2 : 0,
+                  rtf, eta);
+    line_.print(text, final);
   }
 
  private:
   const Scenario& scenario_;
-  bool quiet_;
-  bool tty_;
-  bool shown_ = false;
-  Clock::time_point start_, last_;
+  ProgressLine line_;
 };
 
 nlohmann::ordered_json make_summary(const Scenario& s, const Simulation& sim, const MetricsSummary& stats,

@@ -1,42 +1,26 @@
 #include "starling/sweep/plots.hpp"
 
-#include <fcntl.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <algorithm>
-#include <cerrno>
 #include <charconv>
 #include <cmath>
-#include <cstdlib>
 #include <fstream>
 #include <sstream>
 
 #include "starling/common/number_format.hpp"
+#include "starling/metrics/run_schema.hpp"
 #include "starling/record/atomic_file.hpp"
+#include "starling/report/gnuplot.hpp"
 #include "starling/sweep/tables.hpp"
 
 namespace starling::sweep {
 
 namespace {
 
-std::string gnuplot_executable() {
-  const char* env = std::getenv("STARLING_GNUPLOT");
-  return env && *env ? env : "gnuplot";
-}
+using report::gp_quote;
 
 bool parse_number(const std::string& s, double& v) {
   const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
   return ec == std::errc() && end == s.data() + s.size();
-}
-
-std::string quote(const std::string& s) {
-  std::string q = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') q += '\\';
-    q += c;
-  }
-  return q + "\"";
 }
 
 std::string num(double v) { return std::isfinite(v) ? format_double(v) : "NaN"; }
@@ -56,34 +40,30 @@ std::string figure_cells(const GroupStats& g, std::size_t main_index, const std:
   return num(s.mean) + " " + num(s.ci_low.value_or(s.mean)) + " " + num(s.ci_high.value_or(s.mean));
 }
 
-/// Runs gnuplot on `script` inside `dir`; stderr goes to `log`.
-void run_gnuplot(const std::filesystem::path& dir, const std::string& script, const std::filesystem::path& log) {
-  const std::string exe = gnuplot_executable();
-  const pid_t pid = fork();
-  if (pid < 0) throw PlotError("cannot start gnuplot: fork failed");
-  if (pid == 0) {
-    // Child: only async-signal-safe calls until exec; the log is opened before
-    // the chdir because its path may be relative.
-    const int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    if (chdir(dir.c_str()) != 0) _exit(126);
-    if (fd >= 0) {
-      dup2(fd, STDERR_FILENO);
-      dup2(fd, STDOUT_FILENO);
-    }
-    execlp(exe.c_str(), exe.c_str(), script.c_str(), static_cast<char*>(nullptr));
-    _exit(127);
+/// Runs gnuplot on `script` inside `dir` through the report's launcher.
+void run_gnuplot(const std::filesystem::path& dir, const std::string& script) {
+  std::string exe;
+  try {
+    exe = report::gnuplot_executable();
+  } catch (const report::GnuplotError& e) {
+    throw PlotError(std::string(e.what()) + "; or pass --no-plots");
   }
-  int status = 0;
-  while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
-  }
-  if (WIFEXITED(status) && WEXITSTATUS(status) == 127)
-    throw PlotError("gnuplot not found ('" + exe + "'); install it (Debian: apt-get install gnuplot-nox) or pass --no-plots");
-  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
-    std::ifstream in(log);
-    std::ostringstream text;
-    text << in.rdbuf();
-    throw PlotError("gnuplot failed on " + (dir / script).string() + ":\n" + text.str());
-  }
+  const int status = report::run_gnuplot_script(exe, dir, script);
+  const std::filesystem::path log = dir / (script + ".stderr");
+  std::ifstream in(log);
+  std::ostringstream text;
+  text << in.rdbuf();
+  in.close();
+  std::error_code ec;
+  std::filesystem::remove(log, ec);  // on failure its text is in the message
+  if (status < 0) throw PlotError("cannot start gnuplot ('" + exe + "')");
+  if (status != 0) throw PlotError("gnuplot failed on " + (dir / script).string() + ":\n" + text.str());
+}
+
+/// A summary field's figure, titled by its name and the schema's unit.
+MainFigure metric_figure(schema::SummaryKey key) {
+  const std::string_view unit = schema::summary_field(key.path).unit;
+  return {key.str(), key.str() + (unit.empty() ? "" : " (" + std::string(unit) + ")")};
 }
 
 }  // namespace
@@ -91,11 +71,11 @@ void run_gnuplot(const std::filesystem::path& dir, const std::string& script, co
 const std::vector<MainFigure>& main_figures() {
   static const std::vector<MainFigure> figures = {
       {"success_rate", "success rate (safety.min = 1, no UAV contact)"},
-      {"safety.min", "safety.min"},
-      {"order.mean", "order.mean"},
-      {"min_obstacle_clearance.min", "min_obstacle_clearance.min (m)"},
-      {"tracking_error.mean", "tracking_error.mean (m)"},
-      {"final.tracking_error", "final.tracking_error (m)"},
+      metric_figure("safety.min"),
+      metric_figure("order.mean"),
+      metric_figure("min_obstacle_clearance.min"),
+      metric_figure("tracking_error.mean"),
+      metric_figure("final.tracking_error"),
   };
   return figures;
 }
@@ -171,30 +151,30 @@ std::vector<std::filesystem::path> write_plots(const std::filesystem::path& dir,
       std::ostringstream gp;
       gp << "# Drawn by `starling sweep` (docs/SWEEPS.md); redraw with: gnuplot " << stem << ".gp\n"
          << "set terminal pngcairo noenhanced size 1500,900 font \"DejaVu Sans,10\"\n"
-         << "set output " << quote(partial) << "\n"
+         << "set output " << gp_quote(partial) << "\n"
          << "set datafile missing \"NaN\"\n"
          << "set style fill transparent solid 0.2 noborder\n"
          << "set key top left opaque font \",8\"\n"
          << "set grid\n"
-         << "set xlabel " << quote(axis.key) << "\n"
+         << "set xlabel " << gp_quote(axis.key) << "\n"
          << "set offsets graph 0.05, graph 0.05, graph 0.05, graph 0.05\n";
       if (!numeric) {
         gp << "set xtics (";
-        for (std::size_t v = 0; v < axis.values.size(); ++v) gp << (v ? ", " : "") << quote(axis.values[v]) << " " << v;
+        for (std::size_t v = 0; v < axis.values.size(); ++v) gp << (v ? ", " : "") << gp_quote(axis.values[v]) << " " << v;
         gp << ")\n";
       }
-      gp << "set multiplot layout 2,3 title " << quote(scenario + ": mean and 95% interval against " + axis.key) << "\n";
+      gp << "set multiplot layout 2,3 title " << gp_quote(scenario + ": mean and 95% interval against " + axis.key) << "\n";
       for (std::size_t m = 0; m < main_figures().size(); ++m) {
-        gp << "set title " << quote(main_figures()[m].title) << "\n";
-        if (std::string(main_figures()[m].column) == "success_rate") gp << "set yrange [-0.05:1.05]\n";
+        gp << "set title " << gp_quote(main_figures()[m].title) << "\n";
+        if (main_figures()[m].column == "success_rate") gp << "set yrange [-0.05:1.05]\n";
         else gp << "set autoscale y\n";
         gp << "plot ";
         for (std::size_t c = 0; c < controllers.size(); ++c) {
           const std::size_t mean = 2 + 3 * m;
-          gp << (c ? ", \\\n     " : "") << quote(stem + ".dat") << " index " << c << " using 1:" << mean + 1 << ":"
-             << mean + 2 << " with filledcurves lc " << c + 1 << " notitle, \\\n     " << quote(stem + ".dat")
+          gp << (c ? ", \\\n     " : "") << gp_quote(stem + ".dat") << " index " << c << " using 1:" << mean + 1 << ":"
+             << mean + 2 << " with filledcurves lc " << c + 1 << " notitle, \\\n     " << gp_quote(stem + ".dat")
              << " index " << c << " using 1:" << mean << " with linespoints lc " << c + 1 << " lw 2 pt 7 title "
-             << quote(controllers[c]);
+             << gp_quote(controllers[c]);
         }
         gp << "\n";
       }
@@ -202,10 +182,9 @@ std::vector<std::filesystem::path> write_plots(const std::filesystem::path& dir,
       write_file_atomically(plots / (stem + ".dat"), data);
       write_file_atomically(plots / (stem + ".gp"), gp.str());
       try {
-        run_gnuplot(plots, stem + ".gp", plots / ".gnuplot.log");
+        run_gnuplot(plots, stem + ".gp");
       } catch (const PlotError&) {
         std::filesystem::remove(plots / partial, ec);  // never leave a half-drawn figure
-        std::filesystem::remove(plots / ".gnuplot.log", ec);  // its text is in the message
         throw;
       }
       std::filesystem::rename(plots / partial, plots / png, ec);
@@ -213,7 +192,6 @@ std::vector<std::filesystem::path> write_plots(const std::filesystem::path& dir,
       written.push_back(plots / png);
     }
   }
-  std::filesystem::remove(plots / ".gnuplot.log", ec);
   return written;
 }
 

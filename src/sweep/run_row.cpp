@@ -4,6 +4,7 @@
 
 #include "starling/common/errors.hpp"
 #include "starling/common/number_format.hpp"
+#include "starling/metrics/run_schema.hpp"
 #include "starling/sim/run_scenario.hpp"
 
 namespace starling::sweep {
@@ -62,8 +63,8 @@ const std::string* RunRow::figure(const std::string& name) const {
 }
 
 bool RunRow::success() const {
-  const std::string* safety = figure("safety.min");
-  const std::string* contacts = figure("contacts.uav_contact_steps");
+  const std::string* safety = figure(schema::SummaryKey("safety.min").str());
+  const std::string* contacts = figure(schema::SummaryKey("contacts.uav_contact_steps").str());
   return status == RowStatus::complete && safety && *safety == "1" && contacts && *contacts == "0";
 }
 

@@ -74,6 +74,15 @@ const std::vector<Case>& cases() {
          write_text(d / "metrics.csv", joined(lines));
        },
        [](const fs::path& d) { return (d / "metrics.csv").string() + ":1: missing column \"order\""; }},
+      {"MissingLastColumn",  // every reader requires every column of the schema, not only those it draws
+       [](const fs::path& d) {
+         auto lines = lines_of(read_text(d / "leader.csv"));
+         lines[0].replace(lines[0].rfind(",vh"), 3, ",vz");
+         write_text(d / "leader.csv", joined(lines));
+       },
+       [](const fs::path& d) { return (d / "leader.csv").string() + ":1: missing column \"vh\""; }},
+      {"MissingFile", [](const fs::path& d) { fs::remove(d / "obstacles.csv"); },
+       [](const fs::path& d) { return (d / "obstacles.csv").string() + ": cannot read"; }},
       {"MissingCell",
        [](const fs::path& d) {
          auto lines = lines_of(read_text(d / "leader.csv"));

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "paper/paper_claims.hpp"
 #include "starling/report/run_stats.hpp"
 #include "support/test_support.hpp"
 
@@ -65,7 +66,7 @@ std::map<std::string, std::vector<std::string>> table(const std::string& md, con
 }
 
 std::string row_label(const report::MetricDef& m) {
-  return std::string(m.label) + (m.unit.empty() ? "" : " (" + std::string(m.unit) + ")");
+  return std::string(m.label) + (m.unit().empty() ? "" : " (" + std::string(m.unit()) + ")");
 }
 
 double summary_value(const nlohmann::json& j, std::string_view key) {
@@ -159,6 +160,32 @@ TEST(Compare, RefusesBadOptionsBeforeRunningAnything) {
   auto one = with({"--controllers", "starling"});
   EXPECT_EQ(one.exit_code, 2) << one.output;
   EXPECT_FALSE(std::filesystem::exists(dir / "out")) << "nothing written for bad input";
+}
+
+}  // namespace
+}  // namespace starling
+
+namespace starling {
+namespace {
+
+TEST(Compare, ClaimsAgreeWithThePaperTestsJudge) {
+  // The paper tests (tests/paper) simulate the same configurations their own
+  // way; judged by their judge, they must give compare's sentence for every claim.
+  const auto out = scratch_dir() / "cmp";
+  const auto r = run_cli(compare_args(out));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const std::string md = read_text(out / "report.md");
+  std::vector<std::vector<report::RunStats>> stats(2);
+  Scenario scenario;
+  for (std::size_t c = 0; c < kControllers.size(); ++c)
+    for (int seed = 1; seed <= 2; ++seed) {
+      scenario = test::shipped_scenario("obstacle_dense", {"seed=" + std::to_string(seed), "duration=8",
+                                                           "swarm.count=8", "controller.type=" + kControllers[c]});
+      stats[c].push_back(paper::simulate(scenario, scratch_dir() / "paper_run"));
+    }
+  const std::vector<report::Claim> claims = paper::judge(stats[0], stats[1], scenario);
+  ASSERT_EQ(claims.size(), 4u);
+  for (const report::Claim& c : claims) EXPECT_NE(md.find("- " + c.sentence + "\n"), std::string::npos) << c.sentence;
 }
 
 }  // namespace

@@ -94,7 +94,8 @@ TEST(Frames, RenderRefusesADirectoryThatIsNotARun) {
   const auto dir = scratch_dir();
   const auto r = run_cli({"render", dir.string()});
   EXPECT_EQ(r.exit_code, 2) << r.output;
-  EXPECT_NE(r.output.find("scenario.yaml: missing"), std::string::npos) << r.output;
+  // The same message as `plot`: both open run directories through report::open_run_dir.
+  EXPECT_NE(r.output.find("summary.json: cannot read (is this a run directory"), std::string::npos) << r.output;
 }
 
 TEST(Frames, BadFrameOptionsAreRefusedBeforeTheRun) {

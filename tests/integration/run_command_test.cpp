@@ -11,7 +11,6 @@
 #include <fstream>
 #include <sstream>
 
-#include "starling/record/run_recorder.hpp"
 #include "support/test_support.hpp"
 
 namespace starling {
@@ -39,14 +38,17 @@ TEST(RunCommand, WritesEveryDocumentedFileWithItsColumns) {
   for (const char* f : {"trajectory.csv", "leader.csv", "obstacles.csv", "metrics.csv", "summary.json", "scenario.yaml",
                         "timing.json"})
     EXPECT_TRUE(std::filesystem::exists(out / f)) << f;
+  // The headers are pinned here, not taken from the schema: format version 1 is stable.
   const auto traj = read_csv(out / "trajectory.csv");
-  EXPECT_EQ(traj.header, split_header(kTrajectoryHeader));
+  EXPECT_EQ(traj.header, split_header("t,id,x,y,h,psi,V,hdot,mode"));
   EXPECT_EQ(traj.rows.size(), 8u * (80 / 4 + 1));  // 80 steps, every 4th recorded, plus t = 0
-  EXPECT_EQ(read_csv(out / "leader.csv").header, split_header(kLeaderHeader));
+  EXPECT_EQ(read_csv(out / "leader.csv").header, split_header("t,x,y,h,vx,vy,vh"));
   const auto obstacles = read_csv(out / "obstacles.csv");
-  EXPECT_EQ(obstacles.header, split_header(kObstaclesHeader));
+  EXPECT_EQ(obstacles.header, split_header("t,id,shape,x,y,h,radius,min_clearance"));
   EXPECT_EQ(obstacles.rows.size(), 9u * 21u);
-  EXPECT_EQ(read_csv(out / "metrics.csv").header, split_header(kMetricsHeader));
+  EXPECT_EQ(read_csv(out / "metrics.csv").header,
+            split_header("t,order,safety,tracking_error,altitude_error,min_obstacle_clearance,min_uav_distance,"
+                         "obstacle_contacts,uav_contacts,virtual_zone_uavs,evading,following"));
   const auto summary = read_json(out / "summary.json");
   EXPECT_EQ(summary["scenario"], "static_and_dynamic");
   EXPECT_EQ(summary["steps"], 80);

@@ -2,10 +2,10 @@
 // (calibrated) profile against the Olfati-Saber baseline, five seeds per
 // scenario, ray-cast sensing unless stated. Run with `ctest -L paper`.
 //
-// Claim 1 (safety) is checked on the starling runs alone; claims 2-4 compare
-// both controllers; claim 5 repeats 1-4 with the oracle sensor and asks for
-// the same verdicts. Runs are shared between the tests through the on-disk
-// cache of paper_runs.hpp.
+// Claims 1-4 are judged by `starling compare`'s judge (report::judge_claims,
+// docs/REPORTS.md, "How the claims are judged") and must be "held"; claim 5
+// repeats 1-4 with the oracle sensor and asks for the same verdicts. Runs are
+// shared between the tests through the on-disk cache of paper_runs.hpp.
 
 #include <gtest/gtest.h>
 
@@ -16,29 +16,20 @@
 namespace starling::paper {
 namespace {
 
-void report(const char* claim, const Verdict& v) {
-  std::cout << claim << ": " << (v.holds ? "holds" : "does not hold") << "; " << v.numbers << "\n";
-}
+using report::Claim;
+using report::Verdict;
 
 void expect_claim(const std::string& scenario, int claim) {
-  const ScenarioVerdicts v = verdicts(scenario, "raycast");
-  const Verdict* c[] = {&v.safety, &v.baseline_worse, &v.order, &v.tracking};
-  const char* names[] = {"1 safety", "2 baseline worse", "3 order", "4 tracking"};
-  report(names[claim - 1], *c[claim - 1]);
-  EXPECT_TRUE(c[claim - 1]->holds) << c[claim - 1]->numbers;
+  const Claim c = verdicts(scenario, "raycast").at(static_cast<std::size_t>(claim - 1));
+  std::cout << c.sentence << "\n";
+  EXPECT_EQ(c.verdict, Verdict::held) << c.sentence;
 }
 
 void expect_same_verdicts_with_oracle(const std::string& scenario) {
-  const ScenarioVerdicts ray = verdicts(scenario, "raycast");
-  const ScenarioVerdicts orc = verdicts(scenario, "oracle");
-  const std::pair<const Verdict*, const Verdict*> pairs[] = {
-      {&ray.safety, &orc.safety}, {&ray.baseline_worse, &orc.baseline_worse}, {&ray.order, &orc.order},
-      {&ray.tracking, &orc.tracking}};
-  for (int k = 0; k < 4; ++k) {
-    report(("claim " + std::to_string(k + 1) + " raycast").c_str(), *pairs[k].first);
-    report(("claim " + std::to_string(k + 1) + " oracle").c_str(), *pairs[k].second);
-    EXPECT_EQ(pairs[k].first->holds, pairs[k].second->holds)
-        << "claim " << k + 1 << ": raycast " << pairs[k].first->numbers << " | oracle " << pairs[k].second->numbers;
+  const std::vector<Claim> ray = verdicts(scenario, "raycast"), orc = verdicts(scenario, "oracle");
+  for (std::size_t k = 0; k < ray.size(); ++k) {
+    std::cout << "raycast: " << ray[k].sentence << "\noracle: " << orc[k].sentence << "\n";
+    EXPECT_EQ(ray[k].verdict, orc[k].verdict) << "raycast: " << ray[k].sentence << " | oracle: " << orc[k].sentence;
   }
 }
 
@@ -47,43 +38,43 @@ void expect_same_verdicts_with_oracle(const std::string& scenario) {
 // The numbers are in docs/RESULTS.md (scripts/paper_results.py, the same
 // seeds), not here, where they would go stale.
 
-// ---- S1, obstacle_dense ------------------------------------------------------
-// Fails with either sensor: up to a few UAVs of 50 touch a zone at once. The
-// position term's summed attraction (A1/A2, spec §3.2) pushes evaders that
-// have turned to the tangent into the obstacle; spec §11 profile C shows the
-// same. Seed 4 also has UAV-pair contacts, all in the first second (the
-// random initial state).
+// ---- obstacle_dense ------------------------------------------------------
+// Fails with either sensor: a few UAVs touch a zone. The position term's
+// attraction, summed over every neighbour (docs/MODEL.md, the `position_form`
+// and `position_direction` switches), pushes evaders that have turned to the
+// tangent into the obstacle. One seed also has UAV-pair contacts, all in the
+// first second (the random initial state).
 TEST(ObstacleDense, DISABLED_Claim1Safety) { expect_claim("obstacle_dense", 1); }
-// Holds for seeds 1-5; over 100 seeds it does not (docs/RESULTS_SWEEPS.md).
 TEST(ObstacleDense, Claim2BaselineWorse) { expect_claim("obstacle_dense", 2); }
 TEST(ObstacleDense, Claim3Order) { expect_claim("obstacle_dense", 3); }
 // Starling ends beyond 15 m of the leader in some seeds: the leader stops
-// horizontally at 36.67 s (Decision 7) and a UAV flying straight away from it
-// at v_min gets no lateral command from the PD term.
+// horizontally shortly before the end (the scenario's `leader.stop_at`) and a
+// UAV flying straight away from it at v_min gets no lateral command from the
+// PD term.
 TEST(ObstacleDense, DISABLED_Claim4Tracking) { expect_claim("obstacle_dense", 4); }
 TEST(ObstacleDense, Claim5OracleGivesTheSameVerdicts) { expect_same_verdicts_with_oracle("obstacle_dense"); }
 
-// ---- S2, dynamic_threat ------------------------------------------------------
-// Safety 1 and no obstacle contact in every seed with either sensor, but seed
-// 4 has UAV-pair contacts in the first second: the random initial state puts
-// two UAVs 1.5 m apart on converging headings and they touch within a step or
-// two, before any controller can separate them.
+// ---- dynamic_threat ------------------------------------------------------
+// No obstacle contact in any seed with either sensor, but one seed has
+// UAV-pair contacts in the first second: the random initial state puts two
+// UAVs at the minimum separation on converging headings and they touch before
+// any controller can separate them.
 TEST(DynamicThreat, DISABLED_Claim1Safety) { expect_claim("dynamic_threat", 1); }
 TEST(DynamicThreat, Claim2BaselineWorse) { expect_claim("dynamic_threat", 2); }
 TEST(DynamicThreat, Claim3Order) { expect_claim("dynamic_threat", 3); }
-// Both controllers end 17.13 m from the leader in every seed, with either
-// sensor: the leader stops horizontally at 36.67 s (Decision 7) and a
-// fixed-wing UAV flying straight away from it at v_min = 5 m/s gets no lateral
+// Both controllers end beyond 15 m of the leader in every seed, with either
+// sensor: the leader stops horizontally shortly before the end (`stop_at`)
+// and a fixed-wing UAV flying straight away from it at v_min gets no lateral
 // command from the PD term (error and velocity are parallel), so the swarm
-// flies on for 3.33 s.
+// flies on past it.
 TEST(DynamicThreat, DISABLED_Claim4Tracking) { expect_claim("dynamic_threat", 4); }
 TEST(DynamicThreat, Claim5OracleGivesTheSameVerdicts) { expect_same_verdicts_with_oracle("dynamic_threat"); }
 
-// ---- S3, static_and_dynamic --------------------------------------------------
-// Fails with either sensor. Static 1 lies 38 m ahead of the initial box, so
-// the swarm meets it 7 s after the random start at v_min: evaders keep their
-// heading while the velocity-form evasion (at most 2 c5 V) loses against the
-// summed attraction of up to 49 neighbours, as in S1.
+// ---- static_and_dynamic --------------------------------------------------
+// Fails with either sensor. The first static obstacle lies close ahead of the
+// initial box, so the swarm meets it while still forming: evaders keep their
+// heading while the velocity-form evasion (bounded by c5 V) loses against the
+// summed attraction of the neighbours, as in obstacle_dense.
 TEST(StaticAndDynamic, DISABLED_Claim1Safety) { expect_claim("static_and_dynamic", 1); }
 // Holds narrowly on safety.min; the clearance is the baseline's, slightly.
 TEST(StaticAndDynamic, Claim2BaselineWorse) { expect_claim("static_and_dynamic", 2); }

@@ -1,5 +1,5 @@
 #pragma once
-// Writes a run's recorded files (docs/FORMATS.md): trajectory.csv, leader.csv,
+// Writes a run's recorded files (docs/FORMATS.md, columns in metrics/run_schema.hpp): trajectory.csv, leader.csv,
 // obstacles.csv and metrics.csv sample by sample; summary.json, timing.json
 // and scenario.yaml at the end. Every file is written atomically.
 
@@ -13,14 +13,6 @@
 #include "starling/sim/simulation.hpp"
 
 namespace starling {
-
-/// Column headers, also used by tests and the docs.
-inline constexpr const char* kTrajectoryHeader = "t,id,x,y,h,psi,V,hdot,mode";
-inline constexpr const char* kLeaderHeader = "t,x,y,h,vx,vy,vh";
-inline constexpr const char* kObstaclesHeader = "t,id,shape,x,y,h,radius,min_clearance";
-inline constexpr const char* kMetricsHeader =
-    "t,order,safety,tracking_error,altitude_error,min_obstacle_clearance,min_uav_distance,obstacle_contacts,"
-    "uav_contacts,virtual_zone_uavs,evading,following";
 
 class RunRecorder {
  public:

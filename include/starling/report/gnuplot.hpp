@@ -23,6 +23,11 @@ class GnuplotError : public std::runtime_error {
 /// @throws GnuplotError naming the package to install when it cannot be found.
 std::string gnuplot_executable();
 
+/// The one way gnuplot is started: `exe script` with `dir` as working
+/// directory, stdin and stdout on /dev/null, stderr into `dir/<script>.stderr`.
+/// Returns the exit status, or -1 if it could not start.
+int run_gnuplot_script(const std::string& exe, const std::filesystem::path& dir, const std::string& script);
+
 /// A scratch directory created beside `parent`'s contents (so finished files
 /// can be renamed out of it on the same file system), removed on destruction
 /// unless keep() was called.

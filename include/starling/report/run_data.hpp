@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "starling/metrics/metrics.hpp"
 #include "starling/scenario/scenario.hpp"
 
 namespace starling::report {
@@ -33,12 +34,6 @@ struct ObstacleTrack {
   std::vector<double> min_clearance;  ///< m, closest UAV centre to the surface (negative inside)
 };
 
-/// metrics.csv, column by column (units as in FORMATS.md).
-struct MetricSeries {
-  std::vector<double> t, order, safety, tracking_error, altitude_error, min_obstacle_clearance, min_uav_distance;
-  std::vector<double> virtual_zone_uavs, evading, following;
-};
-
 struct RunData {
   std::filesystem::path dir;
   Scenario scenario;       ///< from the run's scenario.yaml
@@ -51,7 +46,7 @@ struct RunData {
   std::vector<UavTrack> uavs;  ///< index = UAV id
   LeaderTrack leader;
   std::vector<ObstacleTrack> obstacles;  ///< index = obstacle id (scenario order)
-  MetricSeries metrics;
+  std::vector<Metrics> metrics;  ///< metrics.csv, one entry per recorded sample
 
   /// "scenario — controller (profile), seed N", for figure titles.
   std::string title() const;

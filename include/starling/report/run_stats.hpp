@@ -14,28 +14,29 @@ namespace starling::report {
 
 /// One row of the metrics table.
 struct MetricDef {
-  std::string_view key;    ///< stable id, e.g. "safety.min" (a summary.json path where it is one)
+  std::string_view key;    ///< stable id: a summary.json metric path (run-format schema) where from_summary
   std::string_view label;  ///< e.g. "min safety Φ_s"
-  std::string_view unit;   ///< "" for dimensionless
   int decimals;            ///< digits after the point in the tables
   bool from_summary;       ///< true: summary.json at `key`; false: computed from metrics.csv
+  /// The unit of the schema field, "" for dimensionless.
+  std::string_view unit() const;
 };
 
 /// The table's rows, in order.
 std::span<const MetricDef> metric_defs();
-const MetricDef& metric_def(std::string_view key);
 
 /// The avoidance window of a run: from the first to the last recorded sample
 /// in which some UAV is within sensor range of an obstacle surface
-/// (metrics.csv `min_obstacle_clearance <= sensor.range`), i.e. while any UAV
-/// can perceive an obstacle. Empty (found = false) if that never happens.
+/// (metrics.csv `min_obstacle_clearance <= sensor.range`), i.e. the phase of
+/// the flight in which obstacles are being avoided. Empty (found = false) if
+/// that never happens. The one definition behind claim 3 (docs/REPORTS.md).
 struct AvoidanceWindow {
   bool found = false;
   double t0 = 0, t1 = 0;  ///< s
   double order_min = 0;   ///< lowest order parameter in the window
   double order_mean = 0;  ///< time-mean (mean over the window's samples)
 };
-AvoidanceWindow avoidance_window(const RunData& run);
+AvoidanceWindow avoidance_window(const std::vector<Metrics>& samples, double sensor_range);
 
 /// A run's value for every metric_defs() entry, NaN where undefined
 /// (summary.json null, or no avoidance window).
@@ -49,6 +50,12 @@ struct RunStats {
   double value(std::string_view key) const;
 };
 RunStats run_stats(const RunData& run);
+
+/// {"controller", "seed", "complete", "status", "avoidance_window": {"found", "t0", "t1"},
+///  "metrics": {key: value or null}}: what `starling stats` prints and the paper tests cache.
+nlohmann::ordered_json to_json(const RunStats& stats);
+/// The inverse of to_json. @throws nlohmann::json::exception on a malformed object.
+RunStats run_stats_from_json(const nlohmann::ordered_json& j);
 
 /// Mean, min and max over seeds of one metric, over the finite values only (NaN if none).
 struct Spread {

@@ -26,8 +26,8 @@ class PlotError : public std::runtime_error {
 
 /// The figures drawn, in panel order: (figure column, title). "success_rate" is the success share.
 struct MainFigure {
-  const char* column;
-  const char* title;
+  std::string column;  ///< "success_rate" or a summary.json metric field of the run-format schema
+  std::string title;
 };
 const std::vector<MainFigure>& main_figures();
 

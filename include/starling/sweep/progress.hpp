@@ -1,11 +1,12 @@
 #pragma once
 // The sweep's progress bar on stderr: runs done of total, failures, rate and
-// time remaining. On a terminal one line rewritten at most 4 times a second;
-// otherwise (logs, CI) a plain line at most every 10 s.
+// time remaining, on the shared ProgressLine (at most 4 times a second on a
+// terminal).
 
-#include <chrono>
 #include <cstddef>
 #include <string>
+
+#include "starling/common/progress_line.hpp"
 
 namespace starling::sweep {
 
@@ -20,11 +21,8 @@ class SweepProgress {
 
  private:
   void print(std::size_t done, std::size_t failed, bool final);
-  using Clock = std::chrono::steady_clock;
   std::size_t total_, resumed_;
-  bool quiet_, tty_;
-  Clock::time_point start_, last_;
-  bool shown_ = false;
+  ProgressLine line_;
 };
 
 /// "1:02:03" / "4:05" for a number of seconds.
