@@ -17,7 +17,7 @@ sensor: {type: raycast, range: 15, azimuth_rays: 36, elevation_rays: 5, elevatio
 leader:
   start: [0, 0, 0]
   velocity: [6, 6, 4]
-  stop_at: [220, 220, 160]     # x, y stop at 36.67 s, altitude at 40 s (MODEL.md Decision 7)
+  stop_at: [220, 220, 160]     # x, y stop at 36.67 s, altitude at 40 s (docs/MODEL.md, Virtual leader)
 obstacles:
   - {shape: cylinder, center: [58.7, 40.3], radius: 10, z: [-50, 400]}    # s = 70,  o = -13
   - {shape: cylinder, center: [50.2, 70.0], radius: 10, z: [-50, 400]}    # s = 85,  o = +14

@@ -124,20 +124,6 @@ Claim tracking_claim(const std::vector<RunStats>& p, const std::vector<RunStats>
 
 }  // namespace
 
-std::string verdict_text(Verdict v) {
-  switch (v) {
-    case Verdict::held:
-      return "held";
-    case Verdict::partly_held:
-      return "partly held";
-    case Verdict::not_held:
-      return "did not hold";
-    case Verdict::not_judged:
-      return "not judged";
-  }
-  return "";
-}
-
 std::vector<Claim> judge_claims(const std::vector<RunStats>& proposed, const std::vector<RunStats>& baseline,
                                 int uav_count, std::size_t obstacle_count) {
   std::vector<Claim> out;

@@ -154,8 +154,6 @@ CollisionWorld::CollisionWorld(const std::vector<ObstacleSpec>& obstacles, int u
 
 CollisionWorld::~CollisionWorld() = default;
 
-int CollisionWorld::obstacle_count() const { return static_cast<int>(impl_->specs.size()); }
-
 void CollisionWorld::sync(double t, std::span<const Vec3> uav_positions) {
   Impl& w = *impl_;
   assert(uav_positions.size() == w.uav_objects.size());

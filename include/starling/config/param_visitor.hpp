@@ -23,7 +23,6 @@ struct Bound {
   static Bound positive() { return {0.0, std::numeric_limits<double>::infinity(), true, false}; }
   static Bound non_negative() { return {0.0, std::numeric_limits<double>::infinity(), false, false}; }
   static Bound between(double lo, double hi) { return {lo, hi, false, false}; }
-  static Bound at_least(double lo) { return {lo, std::numeric_limits<double>::infinity(), false, false}; }
 
   bool contains(double v) const {
     if (min_open ? !(v > min) : !(v >= min)) return false;

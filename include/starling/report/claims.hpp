@@ -30,9 +30,6 @@ struct Claim {
 std::vector<Claim> judge_claims(const std::vector<RunStats>& proposed, const std::vector<RunStats>& baseline,
                                 int uav_count, std::size_t obstacle_count);
 
-/// "held", "partly held", "did not hold", "not judged".
-std::string verdict_text(Verdict v);
-
 /// How each claim is judged, one sentence per claim, for the report.
 std::vector<std::string> claim_rules();
 

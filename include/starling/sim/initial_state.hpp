@@ -1,5 +1,5 @@
 #pragma once
-// Random initial states of docs/MODEL.md §2.7 / Decision 6, from the scenario seed.
+// Random initial states (docs/MODEL.md, Vehicle: "Initial states"), from the scenario seed.
 
 #include <vector>
 

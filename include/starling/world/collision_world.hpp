@@ -69,8 +69,6 @@ class CollisionWorld {
   /// Runs the broadphase and narrowphase and counts penetrating contacts.
   ContactReport check_contacts();
 
-  int obstacle_count() const;
-
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;

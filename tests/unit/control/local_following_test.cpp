@@ -64,7 +64,7 @@ TEST(LocalLeader, TiesGoToTheSmallestId) {
 }
 
 TEST(LocalLeader, NoneBelowThreshold) {
-  // With C* = exp(+alpha phi) (A5 alternative) an ordered flock never triggers.
+  // With C* = exp(+alpha phi) (the `threshold_form: exp_pos` switch) an ordered flock never triggers.
   StarlingParams params;
   params.threshold_form = ThresholdForm::exp_pos;
   SelfState self;

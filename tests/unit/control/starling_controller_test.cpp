@@ -178,7 +178,8 @@ TEST(StarlingController, DecisionsDoNotDependOnTheOrderUavsAreDecidedIn) {
 }
 
 TEST(StarlingSwarm, OrderRisesAbove095Within15sWithoutObstacles) {
-  // The paper's random initial state (spec §2.7), 50 UAVs, the S1 leader, no obstacles.
+  // The paper's random initial state (docs/MODEL.md, Vehicle), 50 UAVs, the
+  // obstacle_dense leader, no obstacles.
   const char* text = R"(
 name: free_flight
 duration: 15

@@ -15,7 +15,7 @@ Vec3 leader_at(const Scenario& s, double t) {
 }
 
 TEST(VirtualLeader, EllipseMatchesTheClosedForm) {
-  // MODEL.md §12: q_L(25 s) = (158.67, 80.00, 7.16), q_L(41.2 s) = (295.0, 42.94, 13.77).
+  // The closed form of the scenario's velocity expressions, integrated: x = 160 (1 - cos(t/16)), ...
   const Scenario s = test::shipped_scenario("static_and_dynamic");
   const Vec3 a = leader_at(s, 25.0);
   EXPECT_NEAR(a.x(), 160 * (1 - std::cos(25.0 / 16)), 1e-6);

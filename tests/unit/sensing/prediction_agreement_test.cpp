@@ -1,4 +1,4 @@
-// Sensing-based avoidance against perfect perception (spec §4b, Tests): the
+// Sensing-based avoidance against perfect perception (docs/MODEL.md, Sensing): the
 // collision-prediction decision made from ray-cast estimates equals the one
 // made from the oracle's, over a sweep of positions and headings around
 // cylinders of several radii. Disagreements are allowed only in far readings
@@ -81,10 +81,10 @@ void expect_agreement(double surface_lo, double surface_hi, double max_rate, dou
   }
 }
 
-// Measured at 94c13a0: no disagreement for any radius.
+// Near readings: almost no disagreement, none far from the cone boundary.
 TEST(PredictionAgreement, RaycastDecidesAsTheOracleWithinTenMetres) { expect_agreement(0.5, 10.0, 0.005, 0.05); }
 
-// Measured at 94c13a0 (finer sweep): 0.15-0.45 % of decisions, at most 0.25 rad from the boundary.
+// Far readings (few rays hit): a small share of decisions may differ, all near the cone boundary.
 TEST(PredictionAgreement, FarReadingsDisagreeOnlyNearTheBoundary) { expect_agreement(10.0, 14.5, 0.02, 0.35); }
 
 }  // namespace

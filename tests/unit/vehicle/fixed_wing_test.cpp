@@ -30,7 +30,7 @@ UavState cruising(double V, double psi = 0.0) {
 }
 
 TEST(InstructionSolver, OneEulerStepRealisesTheCommandedAcceleration) {
-  // MODEL.md §2.4: with commands recomputed each step, Vdot = u_par, psidot = u_perp / V, hddot = u_h.
+  // docs/MODEL.md, Vehicle: with commands recomputed each step, Vdot = u_par, psidot = u_perp / V, hddot = u_h.
   VehicleParams p;
   const double dt = 0.025;
   for (double psi : {0.0, 0.7, -2.1}) {
