@@ -113,10 +113,10 @@ Claim tracking_claim(const std::vector<RunStats>& p, const std::vector<RunStats>
                  " m of the virtual leader in every run (" + numbers + ").";
   } else {
     c.verdict = p_ok || b_ok ? Verdict::partly_held : Verdict::not_held;
-    const std::string who = !p_ok && !b_ok ? "neither swarm" : "the " + (p_ok ? bn : pn) + " swarm did not";
+    const std::string who = !p_ok && !b_ok ? "neither swarm ended" : "the " + (p_ok ? bn : pn) + " swarm did not end";
     c.sentence = "Claim 4 (tracking) " +
                  std::string(c.verdict == Verdict::partly_held ? "held only in part" : "did not hold") + ": " + who +
-                 " end within " + f(kTrackingClaimMetres, 0) + " m of the virtual leader in every run (" + numbers +
+                 " within " + f(kTrackingClaimMetres, 0) + " m of the virtual leader in every run (" + numbers +
                  ").";
   }
   return c;

@@ -92,7 +92,10 @@ TEST(Claims, TrackingWithinFifteenMetresForBoth) {
       std::vector<RunStats>{run("olfati_saber", 1), run("olfati_saber", 2, {{"final.tracking_error", 15.5}})};
   const Claim c = judge_claims(runs("starling"), far, 50, 12)[3];
   EXPECT_EQ(c.verdict, Verdict::partly_held);
-  EXPECT_NE(c.sentence.find("the olfati_saber swarm did not"), std::string::npos) << c.sentence;
+  EXPECT_NE(c.sentence.find("the olfati_saber swarm did not end within 15 m"), std::string::npos) << c.sentence;
+  const Claim both = judge_claims(far, far, 50, 12)[3];
+  EXPECT_EQ(both.verdict, Verdict::not_held);
+  EXPECT_NE(both.sentence.find("neither swarm ended within 15 m"), std::string::npos) << both.sentence;
   const auto edge = runs("olfati_saber", {{"final.tracking_error", 15.0}});
   EXPECT_EQ(judge_claims(runs("starling"), edge, 50, 12)[3].verdict, Verdict::held);
 }
