@@ -171,17 +171,17 @@ namespace {
 TEST(Compare, ClaimsAgreeWithThePaperTestsJudge) {
   // The paper tests (tests/paper) simulate the same configurations their own
   // way; judged by their judge, they must give compare's sentence for every claim.
-  const auto out = scratch_dir() / "cmp";
-  const auto r = run_cli(compare_args(out));
+  const auto dir = scratch_dir();
+  const auto r = run_cli(compare_args(dir / "cmp"));
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  const std::string md = read_text(out / "report.md");
+  const std::string md = read_text(dir / "cmp" / "report.md");
   std::vector<std::vector<report::RunStats>> stats(2);
   Scenario scenario;
   for (std::size_t c = 0; c < kControllers.size(); ++c)
     for (int seed = 1; seed <= 2; ++seed) {
       scenario = test::shipped_scenario("obstacle_dense", {"seed=" + std::to_string(seed), "duration=8",
                                                            "swarm.count=8", "controller.type=" + kControllers[c]});
-      stats[c].push_back(paper::simulate(scenario, scratch_dir() / "paper_run"));
+      stats[c].push_back(paper::simulate(scenario, dir / "paper_run"));
     }
   const std::vector<report::Claim> claims = paper::judge(stats[0], stats[1], scenario);
   ASSERT_EQ(claims.size(), 4u);
