@@ -113,30 +113,16 @@ Claim tracking_claim(const std::vector<RunStats>& p, const std::vector<RunStats>
                  " m of the virtual leader in every run (" + numbers + ").";
   } else {
     c.verdict = p_ok || b_ok ? Verdict::partly_held : Verdict::not_held;
-    const std::string who = !p_ok && !b_ok ? "neither swarm" : "the " + (p_ok ? bn : pn) + " swarm did not";
+    const std::string who = !p_ok && !b_ok ? "neither swarm ended" : "the " + (p_ok ? bn : pn) + " swarm did not end";
     c.sentence = "Claim 4 (tracking) " +
                  std::string(c.verdict == Verdict::partly_held ? "held only in part" : "did not hold") + ": " + who +
-                 " end within " + f(kTrackingClaimMetres, 0) + " m of the virtual leader in every run (" + numbers +
+                 " within " + f(kTrackingClaimMetres, 0) + " m of the virtual leader in every run (" + numbers +
                  ").";
   }
   return c;
 }
 
 }  // namespace
-
-std::string verdict_text(Verdict v) {
-  switch (v) {
-    case Verdict::held:
-      return "held";
-    case Verdict::partly_held:
-      return "partly held";
-    case Verdict::not_held:
-      return "did not hold";
-    case Verdict::not_judged:
-      return "not judged";
-  }
-  return "";
-}
 
 std::vector<Claim> judge_claims(const std::vector<RunStats>& proposed, const std::vector<RunStats>& baseline,
                                 int uav_count, std::size_t obstacle_count) {

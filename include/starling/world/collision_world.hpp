@@ -84,12 +84,13 @@ class CollisionWorld {
   /// sensor casts one such ray per fan column instead of one per ring.
   RayHit cast_footprint(const Vec2& from, const Vec2& dir, double reach, std::span<const int> prisms) const;
 
+  /// Number of obstacles (not counting UAV bodies).
+  int obstacle_count() const;
+
   /// Runs the broadphase and narrowphase and counts penetrating contacts.
   ContactReport check_contacts();
   /// The same into `out`, reusing its buffer.
   void check_contacts(ContactReport& out);
-
-  int obstacle_count() const;
 
  private:
   struct Impl;
