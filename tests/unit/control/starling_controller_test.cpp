@@ -28,6 +28,15 @@ SelfState uav(int id, const Vec3& q, const Vec3& p) {
   return s;
 }
 
+/// A perceived cylinder of radius 10 m, 20 m ahead of a UAV at the origin and slightly left.
+ObstacleEstimate cylinder_ahead() {
+  ObstacleEstimate o;
+  o.track_id = 0;
+  o.center = {20, 1};
+  o.radius = 10;
+  return o;
+}
+
 /// Ten neighbours flying like UAV 0 at (8, 0, 0); neighbour 7 has turned 90 degrees.
 std::vector<NeighbourBroadcast> flock_with_a_turned_neighbour() {
   std::vector<NeighbourBroadcast> n;
@@ -116,11 +125,7 @@ TEST(StarlingController, EvasionSwitchesNavigationOffAndIsRecorded) {
   DecisionInput in;
   in.self = uav(0, Vec3::Zero(), {8, 0, 0});
   in.leader = {Vec3(-30, 0, 0), Vec3(8, 0, 0)};
-  ObstacleEstimate o;
-  o.track_id = 0;
-  o.center = {20, 1};
-  o.radius = 10;
-  std::vector<ObstacleEstimate> obstacles = {o};
+  const std::vector<ObstacleEstimate> obstacles = {cylinder_ahead()};
   in.obstacles = obstacles;
   StarlingTerms t;
   const Decision d = c.decide(in, t);
@@ -161,11 +166,7 @@ TEST(StarlingController, EvasionPriorityKeepsOnlyTheRepulsionOfTheFlock) {
   StarlingController c(p, context());
   DecisionInput in;
   in.self = uav(0, Vec3::Zero(), {8, 0, 0});
-  ObstacleEstimate o;
-  o.track_id = 0;
-  o.center = {20, 1};
-  o.radius = 10;
-  std::vector<ObstacleEstimate> obstacles = {o};
+  const std::vector<ObstacleEstimate> obstacles = {cylinder_ahead()};
   in.obstacles = obstacles;
   std::vector<NeighbourBroadcast> n;
   for (int j = 1; j <= 8; ++j) n.push_back({j, Vec3(2.0 * j, 12.0, 0.0), Vec3(8, 0, 0), Mode::collective});
