@@ -4,6 +4,7 @@
 
 #include <array>
 #include <cstdio>
+#include <functional>
 #include <fstream>
 #include <sstream>
 
@@ -21,7 +22,10 @@ std::filesystem::path scratch_dir(const std::string& tag) {
   std::string name = info ? std::string(info->test_suite_name()) + "." + info->name() : "starling";
   for (char& c : name)
     if (c == '/') c = '_';
-  auto dir = std::filesystem::temp_directory_path() / "starling-tests" / (name + tag);
+  // One folder per build tree, so suites of two checkouts running at once do not collide.
+  char build[17];
+  std::snprintf(build, sizeof build, "%016zx", std::hash<std::string>{}(STARLING_EXE));
+  auto dir = std::filesystem::temp_directory_path() / "starling-tests" / build / (name + tag);
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir;
