@@ -35,10 +35,9 @@ constexpr std::array<MetricDef, 16> kMetrics = {{
     {"following.max", "max UAVs following", 0, true},
 }};
 
-// Every summary row names a metric field of the run-format schema.
-static_assert(std::ranges::all_of(kMetrics, [](const MetricDef& m) {
-  return !m.from_summary || !schema::summary_field(m.key).name.empty();
-}));
+// Every summary row names a metric field of the run-format schema: checked by
+// RunSchema.ReportMetricsAreSchemaFields (a static_assert here cannot be
+// evaluated by GCC under -fsanitize=undefined).
 
 /// summary.json value at a dotted path; NaN if absent or null.
 double summary_value(const nlohmann::json& j, std::string_view key) {

@@ -8,6 +8,7 @@
 #include <regex>
 #include <sstream>
 
+#include "starling/report/run_stats.hpp"
 #include "support/test_support.hpp"
 
 namespace starling::schema {
@@ -119,6 +120,15 @@ TEST(RunSchema, SummaryFieldsResolveDottedPaths) {
   EXPECT_TRUE(summary_field("final.evading").name.empty());
   EXPECT_TRUE(summary_field("saftey.min").name.empty());
   EXPECT_TRUE(summary_field("order").name.empty());
+}
+
+TEST(RunSchema, ReportMetricsAreSchemaFields) {
+  // Every statistic the report takes from summary.json names a field of the schema.
+  for (const report::MetricDef& m : report::metric_defs()) {
+    if (m.from_summary) {
+      EXPECT_FALSE(summary_field(m.key).name.empty()) << m.key;
+    }
+  }
 }
 
 }  // namespace
