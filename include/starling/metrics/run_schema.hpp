@@ -111,11 +111,19 @@ std::vector<std::string> names(std::span<const Column> columns);
 /// The CSV header line (without line break): the names joined by commas.
 std::string header(std::span<const Column> columns);
 
+/// Position of the metric series called `name` in kMetricSeries, or its size.
+/// (An index, not a pointer: GCC cannot compare pointers in a constant
+/// expression under -fsanitize=undefined, and SummaryKey is consteval.)
+constexpr std::size_t metric_index(std::string_view name) {
+  std::size_t i = 0;
+  while (i < std::size(kMetricSeries) && kMetricSeries[i].column.name != name) ++i;
+  return i;
+}
+
 /// The metric series called `name`, or nullptr.
 constexpr const MetricColumn* find_metric(std::string_view name) {
-  for (const MetricColumn& m : kMetricSeries)
-    if (m.column.name == name) return &m;
-  return nullptr;
+  const std::size_t i = metric_index(name);
+  return i < std::size(kMetricSeries) ? &kMetricSeries[i] : nullptr;
 }
 
 /// The metric field of summary.json at dotted path `key` ("safety.min",
@@ -130,10 +138,10 @@ constexpr Column summary_field(std::string_view key) {
   } else if (head == "final") {
     if (tail == kTime.name) return kTime;
     for (std::string_view f : kSummaryFinal)
-      if (f == tail) return find_metric(f)->column;
-  } else if (const MetricColumn* m = find_metric(head)) {
+      if (f == tail) return kMetricSeries[metric_index(f)].column;
+  } else if (const std::size_t m = metric_index(head); m < std::size(kMetricSeries)) {
     for (std::string_view s : kSeriesStatistics)
-      if (s == tail) return m->column;
+      if (s == tail) return kMetricSeries[m].column;
   }
   return {};
 }
