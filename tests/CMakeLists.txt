@@ -70,3 +70,9 @@ if(TARGET starling_render)
   endif()
   set_tests_properties(view_page PROPERTIES LABELS browser SKIP_RETURN_CODE 77 TIMEOUT 180)
 endif()
+
+# GCC 12 warns "may be used uninitialized" inside libstdc++'s <regex> when it is
+# built with -fsanitize=address (a false positive in the library's own code);
+# the schema test parses docs/FORMATS.md with std::regex.
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/unit/metrics/run_schema_test.cpp PROPERTIES
+  COMPILE_OPTIONS "$<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>")
