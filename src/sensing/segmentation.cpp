@@ -5,10 +5,6 @@
 
 namespace starling {
 
-double breakpoint_gap(const SegmentationParams& p, double ra, double rb, double step) {
-  return BreakpointGap(p, step)(ra, rb);
-}
-
 BreakpointGap::BreakpointGap(const SegmentationParams& p, double step)
     : fixed_(p.fixed_gap), noise_(3.0 * p.range_noise), sin_step_(std::sin(step)) {
   // A fan coarser than the incidence would make the denominator vanish; 5 deg keeps it finite.

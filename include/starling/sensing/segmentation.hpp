@@ -21,10 +21,8 @@ struct SegmentationParams {
 
 /// Gap (m) below which two neighbouring hits at ranges ra, rb, `step` rad
 /// apart, join: the adaptive breakpoint detector (Borges and Aldon 2004),
-/// fixed_gap + r_min sin(step) / sin(incidence - step) + 3 sigma.
-double breakpoint_gap(const SegmentationParams& p, double ra, double rb, double step);
-
-/// The same gap for one fixed step, with its sines computed once.
+/// fixed_gap + r_min sin(step) / sin(incidence - step) + 3 sigma; one object
+/// per fixed step, so its sines are computed once per scan.
 class BreakpointGap {
  public:
   BreakpointGap(const SegmentationParams& p, double step);
