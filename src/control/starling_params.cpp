@@ -7,7 +7,7 @@
 namespace starling {
 
 void StarlingParams::apply_profile(std::string_view profile) {
-  // Keys shared by both presets (spec §11: A1, A2, A3 averaging, A4-A7, A8,
+  // Keys shared by both presets (SPEC.md §11: A1, A2, A3 averaging, A4-A7, A8,
   // A10, Decision 3) are set too, so a preset always means the same thing.
   position_form = PositionForm::scaled;
   position_direction = PositionDirection::unit;

@@ -1,6 +1,6 @@
 #pragma once
 // Vector types and angle helpers shared by every module.
-// Frame (docs/MODEL.md §1): x, y horizontal, h altitude (up); heading psi is
+// Frame (docs/SPEC.md §1): x, y horizontal, h altitude (up); heading psi is
 // counter-clockwise from +x, so xdot = V cos(psi), ydot = V sin(psi). SI units.
 
 #include <Eigen/Core>

@@ -1,5 +1,5 @@
 #pragma once
-// beta-agents of Olfati-Saber (2006) (spec §5.2): the projection of a UAV onto
+// beta-agents of Olfati-Saber (2006) (SPEC.md §5.2): the projection of a UAV onto
 // an obstacle's surface, position and velocity. Obstacles are perceived as
 // vertical cylinders of their estimated cross-section (A13), possibly moving
 // with their estimated horizontal velocity.

@@ -1,5 +1,5 @@
 #pragma once
-// Collective pattern of the starling controller (spec §3.1-§3.3): the
+// Collective pattern of the starling controller (SPEC.md §3.1-§3.3): the
 // neighbour set (1), position coordination (3) and velocity alignment (4).
 // Pure functions of the inputs; no allocation.
 

@@ -1,6 +1,6 @@
 #pragma once
 // The controller interface. A controller sees exactly what a UAV can know
-// (docs/MODEL.md Decision 4): its own state, the broadcast states of the
+// (docs/SPEC.md Decision 4): its own state, the broadcast states of the
 // neighbours within radio range, the virtual leader's reference, and obstacle
 // *estimates* from its own perception. No header reachable from here exposes
 // the world or obstacle ground truth, so a controller cannot read it.

@@ -1,5 +1,5 @@
 #pragma once
-// Evasion pattern of the starling controller (spec §3.6 and §4, eqs. 5-8,
+// Evasion pattern of the starling controller (SPEC.md §3.6 and §4, eqs. 5-8,
 // 16-17, 22): collision prediction against each perceived obstacle, the
 // rotation direction c_r, the turn to the tangent of the virtual zone and the
 // obstacle term f_obs. Works on ObstacleEstimate only (Decision 4); every

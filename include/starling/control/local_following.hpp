@@ -1,5 +1,5 @@
 #pragma once
-// Local-following pattern of the starling controller (spec §3.4, eqs. 9-13):
+// Local-following pattern of the starling controller (SPEC.md §3.4, eqs. 9-13):
 // the evaluation index C_ij, the local order parameter phi_i, the threshold
 // C*, and the choice of the local leader l_i. Pure functions; no allocation.
 

@@ -1,11 +1,11 @@
 #pragma once
-// The baseline: Olfati-Saber (2006) Algorithm 3 flocking (spec §5): an
+// The baseline: Olfati-Saber (2006) Algorithm 3 flocking (SPEC.md §5): an
 // alpha-lattice among the neighbours, beta-agents on the perceived obstacle
 // surfaces (a potential-field repulsion, the paper's "APF"), and gamma-agent
 // navigation toward the same virtual leader as the starling controller:
 //   u_i = sum_j [c1a phi_alpha(|q_j - q_i|_s) n_ij + c2a a_ij (p_j - p_i)]
 //       + sum_k [c1b phi_beta(|q_k - q_i|_s) n_ik + c2b b_ik (p_k - p_i)] + u_gamma.
-// Parameters: spec §5.4 (A15, A16). Stateless; the recorded mode is evasion
+// Parameters: SPEC.md §5.4 (A15, A16). Stateless; the recorded mode is evasion
 // while any beta-neighbour exists, else collective.
 
 #include <array>

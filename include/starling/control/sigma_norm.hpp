@@ -1,5 +1,5 @@
 #pragma once
-// Building blocks of Olfati-Saber (2006) flocking (spec §5.1): the sigma-norm,
+// Building blocks of Olfati-Saber (2006) flocking (SPEC.md §5.1): the sigma-norm,
 // the bump function rho_h, sigma_1, the action function phi and the pairwise
 // actions phi_alpha (alpha-lattice) and phi_beta (obstacle repulsion).
 // Distances in m, sigma-norms in m (for eps in 1/m), all pure functions.

@@ -1,5 +1,5 @@
 #pragma once
-// The starling-inspired flocking controller (spec §3, eqs. 20-23): the
+// The starling-inspired flocking controller (SPEC.md §3, eqs. 20-23): the
 // collective, local-following and evasion patterns combined as
 //   u_i = f_nei + f_obs + f_neg,
 //   f_nei = c3 f_pos - c4 [beta f_vel + (1 - beta) f_lof],

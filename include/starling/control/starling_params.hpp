@@ -1,9 +1,9 @@
 #pragma once
-// Parameters of the starling-inspired controller (docs/MODEL.md §3-§4 of the
-// spec, Table 1). Every ambiguity of spec §10 that concerns this controller is
+// Parameters of the starling-inspired controller (docs/SPEC.md §3-§4 and
+// Table 1). Every ambiguity of SPEC.md §10 that concerns this controller is
 // a named key, and the two presets of Decision 1 set them as a whole:
 //
-//   literal    (profile F of spec §11): the paper as printed where the print is
+//   literal    (profile F of SPEC.md §11): the paper as printed where the print is
 //              unambiguous, plus what is needed to run at all;
 //   calibrated (profile C, the default): G2 geometry, velocity-form evasion with
 //              c5 = 2, evaders drop alignment, c_r latched per obstacle, and the
@@ -92,7 +92,7 @@ struct StarlingParams final : ControllerParams {
   double c7 = 2.0;                  ///< 1/s, navigation velocity gain
   double window_margin_deg = 0.0;   ///< deg, added to the cone half-angle (A10)
 
-  // Ambiguity switches (spec §10).
+  // Ambiguity switches (SPEC.md §10).
   PositionForm position_form = PositionForm::scaled;
   PositionDirection position_direction = PositionDirection::unit;
   bool alignment_normalise = true;            ///< A3

@@ -1,5 +1,5 @@
 #pragma once
-// The virtual leader's scripted motion (docs/MODEL.md §8).
+// The virtual leader's scripted motion (docs/SPEC.md §8).
 
 #include <array>
 #include <optional>

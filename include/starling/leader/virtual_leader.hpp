@@ -1,6 +1,6 @@
 #pragma once
 // The virtual leader (gamma-agent): q_L(t) = q_L(0) + integral of p_L, with
-// each coordinate optionally stopping at `stop_at` (docs/MODEL.md §8).
+// each coordinate optionally stopping at `stop_at` (docs/SPEC.md §8).
 
 #include <array>
 #include <memory>

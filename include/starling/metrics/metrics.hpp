@@ -1,5 +1,5 @@
 #pragma once
-// Swarm metrics of docs/MODEL.md §6, from ground truth. Only the metrics and
+// Swarm metrics of docs/SPEC.md §6, from ground truth. Only the metrics and
 // the world see ground truth; controllers never do.
 
 #include <span>

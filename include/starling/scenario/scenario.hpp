@@ -17,7 +17,7 @@
 
 namespace starling {
 
-/// Uniform initial-state ranges (docs/MODEL.md §2.7). Speeds below v_min are clamped to v_min.
+/// Uniform initial-state ranges (docs/SPEC.md §2.7). Speeds below v_min are clamped to v_min.
 struct SwarmInit {
   Interval x{0, 10}, y{0, 10}, h{0, 10};   ///< m
   Interval speed{0, 10};                   ///< m/s

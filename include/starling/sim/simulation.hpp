@@ -1,6 +1,6 @@
 #pragma once
 // One simulation run: the scenario (model, immutable), the state, and the
-// fixed step pipeline (docs/MODEL.md §2.6, STYLE "fixed, named step pipeline"):
+// fixed step pipeline (docs/SPEC.md §2.6):
 //
 //   sense -> decide -> integrate -> advance leader/obstacles -> sync Bullet
 //   -> communicate (broadcasts for the next step) -> contact checks -> metrics

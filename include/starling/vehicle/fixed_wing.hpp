@@ -1,7 +1,7 @@
 #pragma once
 // Fixed-wing UAV kinematics with first-order autopilots (paper eq. 14), their
 // constraints (eq. 15), the control-instruction solver (eq. 24) and the state
-// converter (eq. 25). docs/MODEL.md §2.
+// converter (eq. 25). docs/SPEC.md §2.
 
 #include "starling/common/math.hpp"
 #include "starling/vehicle/vehicle_params.hpp"
@@ -40,7 +40,7 @@ inline Vec3 velocity_vector(const UavState& s) { return {s.V * std::cos(s.psi), 
 AutopilotCommand solve_instruction(const UavState& s, const Vec3& u, const VehicleParams& params);
 
 /// One explicit-Euler step of eq. (14) with the limits of eq. (15) applied to
-/// the states (docs/MODEL.md §2.6): turn rate clipped to n_max g / V, then V
+/// the states (docs/SPEC.md §2.6): turn rate clipped to n_max g / V, then V
 /// and hdot clamped after the update.
 UavState integrate(const UavState& s, const AutopilotCommand& c, const VehicleParams& params, double dt,
                    LimitHits* hits = nullptr);

@@ -1,5 +1,5 @@
 #pragma once
-// Fixed-wing model constants (paper Table 2, docs/MODEL.md §2). Units in comments.
+// Fixed-wing model constants (paper Table 2, docs/SPEC.md §2). Units in comments.
 
 #include "starling/config/param_visitor.hpp"
 

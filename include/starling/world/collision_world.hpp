@@ -1,5 +1,5 @@
 #pragma once
-// The Bullet collision world (docs/MODEL.md Decision 8): every obstacle and
+// The Bullet collision world (docs/SPEC.md Decision 8): every obstacle and
 // every UAV body lives in one btCollisionWorld with a DBVT broadphase. This is
 // the only interface to Bullet; no other module includes Bullet headers.
 //

@@ -10,7 +10,7 @@ namespace {
 NeighbourBroadcast at(int id, const Vec3& q, const Vec3& p = {5, 0, 0}) { return {id, q, p, Mode::collective}; }
 
 TEST(PositionGain, MatchesModelReferenceValues) {
-  // docs/MODEL.md §12 (spec): g(r) = d/r - (d/r)^3 with d = 5.
+  // docs/SPEC.md §12: g(r) = d/r - (d/r)^3 with d = 5.
   EXPECT_NEAR(position_gain(5.0, 5.0, PositionForm::scaled), 0.0, 1e-12);
   EXPECT_NEAR(position_gain(2.5, 5.0, PositionForm::scaled), -6.0, 1e-12);
   EXPECT_NEAR(position_gain(4.0, 5.0, PositionForm::scaled), -0.70313, 1e-5);

@@ -28,7 +28,7 @@ StarlingParams profile(std::string_view name) {
 }
 
 TEST(CollisionCone, HalfAnglesMatchModelReferenceValues) {
-  // docs/MODEL.md §12 (spec): R_im = 15, r_obs = 10 -> 41.81 deg; R_im = 25, r_obs = 15 -> 36.87 deg.
+  // docs/SPEC.md §12: R_im = 15, r_obs = 10 -> 41.81 deg; R_im = 25, r_obs = 15 -> 36.87 deg.
   EXPECT_NEAR(cone_half_angle(15.0, 10.0) / kDeg, 41.81, 5e-3);
   EXPECT_NEAR(cone_half_angle(25.0, 15.0) / kDeg, 36.87, 5e-3);
 }

@@ -11,7 +11,7 @@ namespace {
 NeighbourBroadcast at(int id, const Vec3& q, const Vec3& p) { return {id, q, p, Mode::collective}; }
 
 TEST(FollowingThreshold, MatchesModelReferenceValues) {
-  // docs/MODEL.md §12 (spec): C* = exp(-alpha phi), alpha = 2.5.
+  // docs/SPEC.md §12: C* = exp(-alpha phi), alpha = 2.5.
   EXPECT_NEAR(following_threshold(1.0, 2.5, ThresholdForm::exp_neg), 0.08208, 1e-5);
   EXPECT_NEAR(following_threshold(0.0, 2.5, ThresholdForm::exp_neg), 1.0, 1e-12);
   EXPECT_NEAR(following_threshold(1.0, 2.5, ThresholdForm::exp_pos), std::exp(2.5), 1e-12);

@@ -8,7 +8,7 @@ namespace starling::os {
 namespace {
 
 TEST(SigmaNorm, MatchesModelReferenceValues) {
-  // docs/MODEL.md §12 (spec), eps = 0.1.
+  // docs/SPEC.md §12, eps = 0.1.
   EXPECT_NEAR(sigma_norm(5.0, 0.1), 8.70829, 1e-5);
   EXPECT_NEAR(sigma_norm(6.0, 0.1), 11.44761, 1e-5);
   EXPECT_NEAR(sigma_norm(3.0, 0.1), 3.78405, 1e-5);

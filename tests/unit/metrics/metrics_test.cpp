@@ -10,7 +10,7 @@ namespace starling {
 namespace {
 
 TEST(OrderParameter, ReferenceValues) {
-  // MODEL.md §12: identical velocities give 1, two opposite velocities give -1.
+  // docs/SPEC.md §12: identical velocities give 1, two opposite velocities give -1.
   const std::vector<Vec3> same(5, Vec3(1, 2, 0.5));
   EXPECT_NEAR(order_parameter(same), 1.0, 1e-12);
   const std::vector<Vec3> opposite{Vec3(1, 0, 0), Vec3(-3, 0, 0)};

@@ -6,7 +6,7 @@ namespace starling {
 namespace {
 
 TEST(InstructionSolver, MatchesModelReferenceValues) {
-  // docs/MODEL.md §12: V = 10, psi = 0, hdot = 0, h = 0, u = (1, 2, 3).
+  // docs/SPEC.md §12: V = 10, psi = 0, hdot = 0, h = 0, u = (1, 2, 3).
   VehicleParams p;
   UavState s;
   s.V = 10;
