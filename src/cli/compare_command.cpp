@@ -1,4 +1,4 @@
-// `starling compare SCENARIO [--seeds N] [--out DIR] [--threads N] [--controllers A,B] [--set k=v ...]`:
+// `starling compare SCENARIO [--seeds N] [--out DIR] [--jobs N] [--controllers A,B] [--set k=v ...]`:
 // both controllers over the same seeds, figures and a report (docs/REPORTS.md).
 
 #include <atomic>
@@ -6,7 +6,7 @@
 #include <iostream>
 
 #include "cli/commands.hpp"
-#include "starling/report/compare.hpp"
+#include "starling/sweep/compare.hpp"
 
 namespace starling::cli {
 
@@ -15,7 +15,7 @@ namespace {
 std::atomic<bool> g_stop{false};
 extern "C" void on_compare_signal(int) { g_stop.store(true); }
 
-report::CompareOptions g_compare;
+sweep::CompareOptions g_compare;
 std::string g_size = "1200x750";
 
 int compare_command() {
@@ -24,14 +24,14 @@ int compare_command() {
   std::signal(SIGINT, on_compare_signal);
   std::signal(SIGTERM, on_compare_signal);
   try {
-    const report::CompareResult r = report::run_compare(g_compare, std::cerr);
+    const sweep::CompareResult r = sweep::run_compare(g_compare, std::cerr);
     switch (r.status) {
-      case report::CompareStatus::complete:
+      case sweep::CompareStatus::complete:
         return kExitOk;
-      case report::CompareStatus::runs_incomplete:
+      case sweep::CompareStatus::runs_incomplete:
         std::cerr << "error: " << r.incomplete_runs << " run(s) stopped on a numerical fault; the report marks them\n";
         return kExitFault;
-      case report::CompareStatus::interrupted:
+      case sweep::CompareStatus::interrupted:
         std::cerr << "interrupted: no report written; finished runs are kept in " << r.out_dir.string() << "/runs\n";
         return kExitInterrupted;
     }
@@ -51,7 +51,8 @@ void add_compare_command(CLI::App& app) {
   cmd->add_option("--seeds", g_compare.seeds, "Number of seeds per controller (default 3)")->check(CLI::Range(1, 1000));
   cmd->add_option("--first-seed", g_compare.first_seed, "First seed (default 1): seeds S .. S+N-1");
   cmd->add_option("--out,-o", g_compare.out_dir, "Output directory (default: out/compare_<scenario name>)");
-  cmd->add_option("--threads,-j", g_compare.threads, "Worker threads per run (default 0: all cores)")
+  cmd->add_option("--jobs,-j,--threads", g_compare.jobs,
+                  "Runs at once, each on one thread (default 0: one per core; --threads is its old name)")
       ->check(CLI::Range(0, 1024));
   cmd->add_option("--controllers", g_compare.controllers,
                   "Proposed and baseline controller types (default starling,olfati_saber)")

@@ -28,7 +28,7 @@ std::vector<std::string> compare_args(const std::filesystem::path& out) {
   return {"compare",      source_path("scenarios/obstacle_dense.yaml").string(),
           "--seeds",      "2",
           "--out",        out.string(),
-          "--threads",    "2",
+          "--jobs",       "2",
           "--size",       "600x400",
           "--quiet",      "--set",
           "duration=8",   "--set",

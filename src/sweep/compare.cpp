@@ -1,6 +1,7 @@
-#include "starling/report/compare.hpp"
+#include "starling/sweep/compare.hpp"
 
 #include <chrono>
+#include <fstream>
 #include <iomanip>
 #include <ostream>
 #include <set>
@@ -16,8 +17,13 @@
 #include "starling/report/run_stats.hpp"
 #include "starling/scenario/load_scenario.hpp"
 #include "starling/sim/run_scenario.hpp"
+#include "starling/sweep/executor.hpp"
+#include "starling/sweep/progress.hpp"
+#include "starling/sweep/sweep.hpp"
 
-namespace starling::report {
+namespace starling::sweep {
+
+using namespace report;
 
 namespace {
 
@@ -44,6 +50,82 @@ void check_options(const CompareOptions& o) {
   if (o.seeds < 1) throw InputError("--seeds: expected at least 1");
 }
 
+/// The comparison as a sweep: one base scenario, the two controllers, the
+/// seeds, `--set` as fixed overrides; runs controller by controller, seed by seed.
+struct CompareRuns {
+  SweepSpec spec;
+  std::vector<RunSpec> list;  ///< RunSpec::point is the controller's index (0 proposed, 1 baseline)
+};
+
+std::string file_text(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+CompareRuns compare_runs(const CompareOptions& o, const std::vector<Override>& base,
+                         const std::vector<std::uint64_t>& seeds, const std::string& scenario_name) {
+  CompareRuns plan;
+  plan.spec.file = o.scenario_path;
+  plan.spec.bases.push_back({o.scenario_path, o.scenario_path, file_text(o.scenario_path), {}});
+  plan.spec.controllers = o.controllers;
+  plan.spec.seeds = seeds;
+  for (const Override& ov : base) plan.spec.set.push_back({ov, {}});
+  const std::string flag = "--controllers " + o.controllers[0] + "," + o.controllers[1];
+  for (std::size_t c = 0; c < 2; ++c)
+    for (std::uint64_t seed : seeds) {
+      RunSpec r;
+      r.index = plan.list.size();
+      r.scenario = scenario_name;
+      r.controller = o.controllers[c];
+      r.seed = seed;
+      r.point = c;
+      r.overrides = base;
+      r.overrides.push_back({"controller.type", o.controllers[c], flag});
+      r.overrides.push_back({"seed", std::to_string(seed)});
+      plan.list.push_back(std::move(r));
+    }
+  return plan;
+}
+
+/// Where a run's files are kept, relative to the comparison's directory.
+std::string kept_run_dir(const RunSpec& r) { return "runs/" + r.controller + "/seed_" + std::to_string(r.seed); }
+
+struct RunsOutcome {
+  bool interrupted = false;
+  int faults = 0;  ///< runs stopped by a numerical fault (the report marks them)
+};
+
+/// Runs every run of the plan on the sweep's executor, keeping each run's files.
+/// @throws std::runtime_error naming the first run that was lost (e.g. its disk filled up).
+RunsOutcome execute_runs(const CompareRuns& plan, const CompareOptions& o, const std::filesystem::path& out_dir) {
+  ExecutorOptions ex;
+  ex.jobs = resolve_jobs(o.jobs);
+  ex.keep_runs = true;
+  ex.keep_dir = [&](const RunSpec& r) { return out_dir / kept_run_dir(r); };
+  ex.stop = o.stop;
+  for (const std::string& c : o.controllers) std::filesystem::create_directories(out_dir / "runs" / c);
+  std::vector<const RunSpec*> todo;
+  for (const RunSpec& r : plan.list) todo.push_back(&r);
+  SweepProgress bar(todo.size(), 0, o.quiet);
+  RunsOutcome outcome;
+  std::size_t done = 0;
+  std::string lost;
+  execute_threaded(plan.spec, todo, ex, [&](const RunSpec& run, RunRow&& row) {
+    if (row.status == RowStatus::interrupted) outcome.interrupted = true;
+    if (row.status == RowStatus::fault) ++outcome.faults;
+    if ((row.status == RowStatus::lost || row.status == RowStatus::error) && lost.empty())
+      lost = kept_run_dir(run) + ": " + row.message;
+    bar.update(++done, static_cast<std::size_t>(outcome.faults));
+  });
+  if (o.stop && o.stop->load()) outcome.interrupted = true;
+  if (outcome.interrupted) return outcome;
+  if (!lost.empty()) throw std::runtime_error("compare: a run was lost: " + lost);
+  bar.finish(done, static_cast<std::size_t>(outcome.faults));
+  return outcome;
+}
+
 }  // namespace
 
 CompareResult run_compare(const CompareOptions& o, std::ostream& progress) {
@@ -52,56 +134,28 @@ CompareResult run_compare(const CompareOptions& o, std::ostream& progress) {
   std::vector<Override> base;
   for (const auto& a : o.sets) base.push_back(Override::parse(a));
 
-  // Every scenario is loaded (and so validated) before anything runs or is written.
+  // Every run's scenario is loaded (and so validated) before anything runs or is written.
   std::vector<std::uint64_t> seeds;
   for (int k = 0; k < o.seeds; ++k) seeds.push_back(o.first_seed + static_cast<std::uint64_t>(k));
-  std::vector<std::vector<Scenario>> scenarios(2);
-  for (int c = 0; c < 2; ++c)
-    for (std::uint64_t seed : seeds) {
-      std::vector<Override> ov = base;
-      ov.push_back({"controller.type", o.controllers[c], "--controllers " + o.controllers[0] + "," + o.controllers[1]});
-      ov.push_back({"seed", std::to_string(seed)});
-      scenarios[c].push_back(load_scenario(o.scenario_path, ov));
-    }
-  gnuplot_executable();  // missing gnuplot should not cost a whole set of runs first
+  const std::string name = load_scenario(o.scenario_path, base).name;  // the file itself: missing, unreadable, bad
+  const CompareRuns plan = compare_runs(o, base, seeds, name);
+  for (const RunSpec& r : plan.list) load_run_scenario(plan.spec, r);
+  report::gnuplot_executable();  // missing gnuplot should not cost a whole set of runs first
 
   CompareResult result;
-  const std::string out_text = o.out_dir.empty() ? "out/compare_" + scenarios[0][0].name : o.out_dir;
+  const std::string out_text = o.out_dir.empty() ? "out/compare_" + name : o.out_dir;
   result.out_dir = out_text;
   prepare_output_dir(result.out_dir, o.force);
 
-  // Runs, one after the other; each run uses `threads` workers.
   std::vector<std::vector<std::string>> run_dirs(2);
-  const int total = 2 * o.seeds;
-  int done = 0;
-  for (int c = 0; c < 2; ++c)
-    for (std::size_t k = 0; k < seeds.size(); ++k) {
-      const std::string rel = "runs/" + o.controllers[c] + "/seed_" + std::to_string(seeds[k]);
-      run_dirs[c].push_back(rel);
-      RunOptions ro;
-      ro.out_dir = result.out_dir / rel;
-      ro.force = o.force;
-      ro.quiet = true;
-      ro.threads = o.threads;
-      ro.stop = o.stop;
-      std::filesystem::create_directories(ro.out_dir.parent_path());
-      if (!o.quiet)
-        progress << "compare: run " << ++done << "/" << total << ": " << o.controllers[c] << " seed " << seeds[k]
-                 << " ..." << std::flush;
-      const RunResult r = run_scenario(scenarios[c][k], ro);
-      if (r.status == RunStatus::interrupted) {
-        if (!o.quiet) progress << " interrupted\n";
-        result.status = CompareStatus::interrupted;
-        result.wall_seconds = seconds_since(t_start);
-        return result;
-      }
-      if (r.status == RunStatus::fault) ++result.incomplete_runs;
-      if (!o.quiet)
-        progress << " " << (r.status == RunStatus::fault ? "FAULT (" + r.message + ")" : std::string("done")) << ", "
-                 << std::fixed << std::setprecision(1) << r.time_reached << " s simulated in " << r.wall_seconds
-                 << " s\n"
-                 << std::defaultfloat;
-    }
+  for (const RunSpec& r : plan.list) run_dirs[r.point].push_back(kept_run_dir(r));
+  const RunsOutcome ran = execute_runs(plan, o, result.out_dir);
+  if (ran.interrupted) {
+    result.status = CompareStatus::interrupted;
+    result.wall_seconds = seconds_since(t_start);
+    return result;
+  }
+  result.incomplete_runs = ran.faults;
 
   // Read everything back from the recorded files: the report is built from what a user can inspect.
   std::vector<std::vector<RunData>> runs(2);
@@ -171,4 +225,4 @@ CompareResult run_compare(const CompareOptions& o, std::ostream& progress) {
   return result;
 }
 
-}  // namespace starling::report
+}  // namespace starling::sweep

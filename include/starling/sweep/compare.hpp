@@ -1,7 +1,10 @@
 #pragma once
 // `starling compare`: one scenario run with two controllers over the same
 // seeds, then the side-by-side and overlaid figures and the report
-// (docs/REPORTS.md). Layout of the output directory:
+// (docs/REPORTS.md). The runs are a sweep (one base, two controllers, the
+// seeds, `--set` as its fixed overrides) executed by the sweep's executor,
+// `jobs` runs at a time, each single-threaded and kept whole. Layout of the
+// output directory:
 //   DIR/report.md, DIR/report.html      the report
 //   DIR/figures/<figure>.png            comparison figures
 //   DIR/runs/<controller>/seed_<s>/     each run's files (docs/FORMATS.md)
@@ -15,7 +18,7 @@
 
 #include "starling/report/gnuplot.hpp"
 
-namespace starling::report {
+namespace starling::sweep {
 
 struct CompareOptions {
   std::string scenario_path;
@@ -24,11 +27,11 @@ struct CompareOptions {
   int seeds = 3;                                                        ///< seeds first_seed .. first_seed + seeds - 1
   std::uint64_t first_seed = 1;
   std::string out_dir;                      ///< "": out/compare_<scenario name>
-  int threads = 0;                          ///< per run; <= 0: all cores
+  int jobs = 0;                             ///< runs at once, each on one thread; <= 0: all cores
   bool force = false;                       ///< write into a non-empty DIR
   bool quiet = false;                       ///< no progress on the stream
   bool plot_runs = false;                   ///< also draw every run's own figures
-  FigureSize size;                          ///< of each comparison figure
+  report::FigureSize size;                          ///< of each comparison figure
   const std::atomic<bool>* stop = nullptr;  ///< set asynchronously to stop early
 };
 
@@ -50,4 +53,4 @@ struct CompareResult {
 ///         GnuplotError if gnuplot is missing (checked first) or fails.
 CompareResult run_compare(const CompareOptions& options, std::ostream& progress);
 
-}  // namespace starling::report
+}  // namespace starling::sweep
