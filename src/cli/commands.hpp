@@ -25,5 +25,6 @@ void add_compare_command(CLI::App& app);
 void add_sweep_command(CLI::App& app);
 void add_view_command(CLI::App& app);
 void add_stats_command(CLI::App& app);
+void add_report_command(CLI::App& app);
 
 }  // namespace starling::cli

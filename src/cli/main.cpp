@@ -29,6 +29,7 @@ int main(int argc, char** argv) {
   add_sweep_command(app);
   add_view_command(app);
   add_stats_command(app);
+  add_report_command(app);
   try {
     app.parse(argc, argv);  // runs the chosen sub-command's callback
   } catch (const CLI::ParseError& e) {

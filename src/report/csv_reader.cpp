@@ -47,6 +47,7 @@ CsvReader::CsvReader(std::filesystem::path file, std::vector<std::string> column
   if (cut) fail("the header has no line end (the file was cut short)");
   split(text_, fields_);
   width_ = fields_.size();
+  header_.assign(fields_.begin(), fields_.end());
   for (const auto& c : columns_) {
     std::size_t k = 0;
     while (k < width_ && fields_[k] != c) ++k;

@@ -27,14 +27,12 @@ std::string num(double v) { return std::isfinite(v) ? format_double(v) : "NaN"; 
 
 /// mean, low, high of one figure of a group ("NaN" where undefined; a band of
 /// zero width where there is a single run).
-std::string figure_cells(const GroupStats& g, std::size_t main_index, const std::vector<std::size_t>& column_of) {
-  const std::string col = main_figures()[main_index].column;
+std::string figure_cells(const GroupStats& g, const std::string& col, std::size_t c) {
   if (col == "success_rate") {
     if (g.runs == 0) return "NaN NaN NaN";
     const RateInterval w = wilson_interval(g.successes, g.runs);
     return num(w.rate) + " " + num(w.low) + " " + num(w.high);
   }
-  const std::size_t c = column_of[main_index];
   if (c == std::size_t(-1) || g.figures[c].n == 0) return "NaN NaN NaN";
   const SampleStats& s = g.figures[c];
   return num(s.mean) + " " + num(s.ci_low.value_or(s.mean)) + " " + num(s.ci_high.value_or(s.mean));
@@ -61,23 +59,24 @@ void run_gnuplot(const std::filesystem::path& dir, const std::string& script) {
 }
 
 /// A summary field's figure, titled by its name and the schema's unit.
-MainFigure metric_figure(schema::SummaryKey key) {
-  const std::string_view unit = schema::summary_field(key.path).unit;
-  return {key.str(), key.str() + (unit.empty() ? "" : " (" + std::string(unit) + ")")};
+MainFigure metric_figure(std::string_view path) {
+  const std::string_view unit = schema::summary_field(path).unit;
+  const std::string name(path);
+  return {name, name + (unit.empty() ? "" : " (" + std::string(unit) + ")")};
 }
 
 }  // namespace
 
-const std::vector<MainFigure>& main_figures() {
-  static const std::vector<MainFigure> figures = {
-      {"success_rate", "success rate (safety.min = 1, no UAV contact)"},
-      metric_figure("safety.min"),
-      metric_figure("order.mean"),
-      metric_figure("min_obstacle_clearance.min"),
-      metric_figure("tracking_error.mean"),
-      metric_figure("final.tracking_error"),
-  };
-  return figures;
+std::vector<std::string> default_plot_fields() {
+  return {schema::SummaryKey("safety.min").str(), schema::SummaryKey("order.mean").str(),
+          schema::SummaryKey("min_obstacle_clearance.min").str(), schema::SummaryKey("tracking_error.mean").str(),
+          schema::SummaryKey("final.tracking_error").str()};
+}
+
+std::vector<MainFigure> plot_panels(const SweepSpec& spec) {
+  std::vector<MainFigure> panels = {{"success_rate", "success rate (safety.min = 1, no UAV contact)"}};
+  for (const std::string& f : spec.plots.empty() ? default_plot_fields() : spec.plots) panels.push_back(metric_figure(f));
+  return panels;
 }
 
 std::vector<std::filesystem::path> write_plots(const std::filesystem::path& dir, const SweepSpec& spec,
@@ -90,8 +89,9 @@ std::vector<std::filesystem::path> write_plots(const std::filesystem::path& dir,
   if (ec) throw PlotError(plots.string() + ": cannot create: " + ec.message());
 
   const auto columns = figure_columns(rows);
+  const std::vector<MainFigure> panels = plot_panels(spec);
   std::vector<std::size_t> column_of;
-  for (const auto& m : main_figures()) {
+  for (const auto& m : panels) {
     std::size_t c = std::size_t(-1);
     for (std::size_t k = 0; k < columns.size(); ++k)
       if (columns[k] == m.column) c = k;
@@ -134,9 +134,9 @@ std::vector<std::filesystem::path> write_plots(const std::filesystem::path& dir,
           }
           const GroupStats g = group_stats(group, columns);
           data += num(xs[v]);
-          for (std::size_t m = 0; m < main_figures().size(); ++m) {
+          for (std::size_t m = 0; m < panels.size(); ++m) {
             data += ' ';
-            data += figure_cells(g, m, column_of);
+            data += figure_cells(g, panels[m].column, column_of[m]);
           }
           data += "\n";
         }
@@ -150,7 +150,8 @@ std::vector<std::filesystem::path> write_plots(const std::filesystem::path& dir,
       partial += ".partial";
       std::ostringstream gp;
       gp << "# Drawn by `starling sweep` (docs/SWEEPS.md); redraw with: gnuplot " << stem << ".gp\n"
-         << "set terminal pngcairo noenhanced size 1500,900 font \"DejaVu Sans,10\"\n"
+         << "set terminal pngcairo noenhanced size 1500," << (panels.size() <= 6 ? 900 : 1300)
+         << " font \"DejaVu Sans,10\"\n"
          << "set output " << gp_quote(partial) << "\n"
          << "set datafile missing \"NaN\"\n"
          << "set style fill transparent solid 0.2 noborder\n"
@@ -163,10 +164,11 @@ std::vector<std::filesystem::path> write_plots(const std::filesystem::path& dir,
         for (std::size_t v = 0; v < axis.values.size(); ++v) gp << (v ? ", " : "") << gp_quote(axis.values[v]) << " " << v;
         gp << ")\n";
       }
-      gp << "set multiplot layout 2,3 title " << gp_quote(scenario + ": mean and 95% interval against " + axis.key) << "\n";
-      for (std::size_t m = 0; m < main_figures().size(); ++m) {
-        gp << "set title " << gp_quote(main_figures()[m].title) << "\n";
-        if (main_figures()[m].column == "success_rate") gp << "set yrange [-0.05:1.05]\n";
+      gp << "set multiplot layout " << (panels.size() <= 6 ? "2,3" : "3,3") << " title "
+         << gp_quote(scenario + ": mean and 95% interval against " + axis.key) << "\n";
+      for (std::size_t m = 0; m < panels.size(); ++m) {
+        gp << "set title " << gp_quote(panels[m].title) << "\n";
+        if (panels[m].column == "success_rate") gp << "set yrange [-0.05:1.05]\n";
         else gp << "set autoscale y\n";
         gp << "plot ";
         for (std::size_t c = 0; c < controllers.size(); ++c) {

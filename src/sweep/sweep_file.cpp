@@ -8,6 +8,7 @@
 
 #include "starling/config/yaml_map.hpp"
 #include "starling/control/controller_params.hpp"
+#include "starling/metrics/run_schema.hpp"
 
 namespace starling::sweep {
 
@@ -147,6 +148,25 @@ std::vector<std::uint64_t> read_seeds(const std::string& source, const YAML::Nod
   return seeds;
 }
 
+std::vector<std::string> read_plots(const std::string& source, const YAML::Node& n) {
+  constexpr std::size_t kMaxPanels = 8;  // the figure's 3 x 3 layout, the success rate first
+  if (!n.IsSequence() || n.size() == 0 || n.size() > kMaxPanels)
+    fail(source, n, "plots", "expected a list of 1 to " + std::to_string(kMaxPanels) + " summary.json metric fields");
+  std::vector<std::string> plots;
+  for (std::size_t i = 0; i < n.size(); ++i) {
+    const std::string kp = "plots." + std::to_string(i);
+    const std::string name = n[i].IsScalar() ? n[i].Scalar() : "";
+    if (schema::summary_field(name).name.empty())
+      fail(source, n[i], kp,
+           "expected a metric field of summary.json (docs/FORMATS.md), e.g. safety.min, min_uav_distance.min or "
+           "contacts.obstacle_contact_steps; got '" + name + "'");
+    if (std::find(plots.begin(), plots.end(), name) != plots.end())
+      fail(source, n[i], kp, "'" + name + "' is listed twice");
+    plots.push_back(name);
+  }
+  return plots;
+}
+
 std::vector<GridAxis> read_grid(const std::string& source, const YAML::Node& n) {
   std::vector<GridAxis> grid;
   if (n.IsNull()) return grid;
@@ -221,7 +241,7 @@ SweepSpec parse_sweep_file(const std::string& text, const std::string& source, c
   spec.text = text;
   // Every key is asked for first, so finish() can suggest any of them for a typo.
   const YAML::Node base = root.raw("base"), controllers = root.raw("controllers"), seeds = root.raw("seeds"),
-                   grid = root.raw("grid"), set = root.raw("set");
+                   grid = root.raw("grid"), set = root.raw("set"), plots = root.raw("plots");
   root.finish();
   if (!base.IsDefined()) root.fail("base", "missing: the scenario file(s) to sweep");
   spec.bases = read_bases(source, dir, base);
@@ -232,6 +252,7 @@ SweepSpec parse_sweep_file(const std::string& text, const std::string& source, c
   spec.seeds = seeds.IsDefined() ? read_seeds(source, seeds) : std::vector<std::uint64_t>{1};
   spec.grid = grid.IsDefined() ? read_grid(source, grid) : std::vector<GridAxis>{};
   spec.set = set.IsDefined() ? read_set(source, set, spec.grid) : std::vector<FixedOverride>{};
+  if (plots.IsDefined()) spec.plots = read_plots(source, plots);
 
   // Upper bound (before controller-specific keys collapse) against typos like seeds: 1000000000.
   double runs = double(spec.bases.size()) * double(std::max<std::size_t>(1, spec.controllers.size())) *

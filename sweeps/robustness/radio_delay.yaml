@@ -9,3 +9,5 @@ controllers: [starling, olfati_saber]
 seeds: 30
 grid:
   radio.delay: [0, 0.05, 0.1, 0.2, 0.5, 1]
+# Panels of the figures: the degradation curves of docs/ROBUSTNESS.md.
+plots: [safety.min, contacts.obstacle_contact_steps, min_uav_distance.min, contacts.uav_contact_steps, order.mean, final.tracking_error]

@@ -9,3 +9,5 @@ controllers: [starling, olfati_saber]
 seeds: 30
 grid:
   radio.rate_hz: [0, 20, 10, 5, 2, 1]
+# Panels of the figures: the degradation curves of docs/ROBUSTNESS.md.
+plots: [safety.min, contacts.obstacle_contact_steps, min_uav_distance.min, contacts.uav_contact_steps, order.mean, final.tracking_error]

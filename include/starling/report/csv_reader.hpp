@@ -30,6 +30,8 @@ class CsvReader {
   /// The `k`-th requested column of the current row as text.
   std::string_view text(std::size_t k) const { return fields_[index_[k]]; }
 
+  /// Every column name of the header, in file order.
+  const std::vector<std::string>& header() const { return header_; }
   std::size_t line() const { return line_; }
   const std::filesystem::path& file() const { return file_; }
   /// Throws InputError `file:line: what` at the current row.
@@ -38,6 +40,7 @@ class CsvReader {
  private:
   std::filesystem::path file_;
   std::vector<std::string> columns_;
+  std::vector<std::string> header_;
   std::ifstream in_;
   std::size_t width_ = 0;          ///< header fields
   std::vector<std::size_t> index_;  ///< requested column -> field

@@ -51,6 +51,9 @@ struct SweepSpec {
   std::vector<std::uint64_t> seeds;        ///< distinct, in the order given
   std::vector<GridAxis> grid;              ///< in file order; may be empty
   std::vector<FixedOverride> set;          ///< in file order
+  /// summary.json metric fields drawn in the figures' panels after the success
+  /// rate (`plots:`); empty = the default six panels (plots.hpp).
+  std::vector<std::string> plots;
 };
 
 /// Largest number of runs one sweep may describe (a typo guard: 10^6).

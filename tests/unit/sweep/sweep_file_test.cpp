@@ -47,6 +47,9 @@ TEST(SweepFile, ReadsEveryKey) {
   EXPECT_EQ(s.set[1].value.value, "[6, 6, 4]");
   EXPECT_EQ(parse("base: dynamic_threat.yaml\nseeds: [7, 3]\n").seeds, (std::vector<std::uint64_t>{7, 3}));
   EXPECT_EQ(parse("base: dynamic_threat.yaml\n").seeds, (std::vector<std::uint64_t>{1}));
+  EXPECT_TRUE(s.plots.empty());
+  EXPECT_EQ(parse("base: dynamic_threat.yaml\nplots: [min_uav_distance.min, contacts.obstacle_contact_steps]\n").plots,
+            (std::vector<std::string>{"min_uav_distance.min", "contacts.obstacle_contact_steps"}));
 }
 
 TEST(SweepFile, RefusalsNameFileLineColumnAndKey) {
@@ -74,6 +77,13 @@ TEST(SweepFile, RefusalsNameFileLineColumnAndKey) {
             "s.yaml:2:8: grid.seed: seeds are set by the top-level 'seeds' key");
   EXPECT_EQ(refusal("base: dynamic_threat.yaml\ngrid: {duration: [2]}\nset: {duration: 4}\n"),
             "s.yaml:3:7: set.duration: also a grid key; a key is either fixed or swept");
+  EXPECT_EQ(refusal("base: dynamic_threat.yaml\nplots: [safety.min, safety.median]\n"),
+            "s.yaml:2:21: plots.1: expected a metric field of summary.json (docs/FORMATS.md), e.g. safety.min, "
+            "min_uav_distance.min or contacts.obstacle_contact_steps; got 'safety.median'");
+  EXPECT_EQ(refusal("base: dynamic_threat.yaml\nplots: [order.mean, order.mean]\n"),
+            "s.yaml:2:21: plots.1: 'order.mean' is listed twice");
+  EXPECT_EQ(refusal("base: dynamic_threat.yaml\nplots: []\n"),
+            "s.yaml:2:8: plots: expected a list of 1 to 8 summary.json metric fields");
   EXPECT_EQ(refusal("base: dynamic_threat.yaml\nseeds: 1000\ngrid: {swarm.count: [1, 2, 3, 4, 5, 6, 7, 8, 9, 10]}\n"
                     "controllers: [starling, olfati_saber]\nset: {duration: [1]}\n"
                     "x: 1\n").substr(0, 12),
