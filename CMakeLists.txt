@@ -28,6 +28,7 @@ find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(TBB REQUIRED)
 pkg_check_modules(MUPARSER REQUIRED IMPORTED_TARGET muparser)
+find_package(tinyobjloader REQUIRED)  # OBJ meshes: obstacles (world) and the renderer's UAV
 if(STARLING_MPI)
   find_package(MPI REQUIRED COMPONENTS CXX)
 endif()

@@ -1,8 +1,7 @@
 # starling_render: the OSMesa off-screen renderer (docs/RENDERING.md).
-# System packages only: libosmesa6-dev, libtinyobjloader-dev, libstb-dev, zlib.
+# System packages only: libosmesa6-dev, libstb-dev (OBJ files are read by starling_core), zlib.
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)  # headers in /usr/include/stb, stb_truetype from libstb
-find_package(tinyobjloader REQUIRED)
 find_package(ZLIB REQUIRED)
 find_package(Threads REQUIRED)
 
@@ -12,7 +11,7 @@ target_include_directories(starling_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/in
                                             PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(starling_render
   PUBLIC starling_core Threads::Threads
-  PRIVATE starling_flags PkgConfig::OSMESA PkgConfig::STB tinyobjloader::tinyobjloader ZLIB::ZLIB)
+  PRIVATE starling_flags PkgConfig::OSMESA PkgConfig::STB ZLIB::ZLIB)
 target_compile_definitions(starling_render PRIVATE STARLING_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets")
 # three.js for `starling view`, read when the page is written (not needed to build). Debian's
 # libjs-three installs it in /usr/share/javascript/three; without it `view` says how to get it.

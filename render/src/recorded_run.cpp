@@ -85,6 +85,7 @@ bool RecordedRun::next(SceneSnapshot& out) {
 
   // Shapes from the scenario, positions as recorded.
   out.obstacles = obstacle_views(scenario.obstacles, t);
+  out.ground = scenario.ground_height;
   for (std::size_t k = 0; k < out.obstacles.size(); ++k, r.obstacles.advance()) {
     const RunCsv& c = r.obstacles.in;
     if (!r.obstacles.has_row || r.obstacles.t_text() != t_text || c.text("id") != std::to_string(k))

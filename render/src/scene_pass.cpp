@@ -162,7 +162,8 @@ void draw_obstacles(const SceneSnapshot& s, const CameraView& v, const SceneMesh
   for (std::size_t k = 0; k < s.obstacles.size(); ++k) order.emplace_back(eye_distance(s.obstacles[k], v.eye), k);
   std::sort(order.begin(), order.end());
   // Seen from above, what lies under the opaque ground is never visible.
-  const double floor = v.eye.z() > 0.0 ? 0.0 : -1e300;
+  const double ground = s.ground.value_or(0.0);
+  const double floor = v.eye.z() > ground ? ground : -1e300;
   for (const auto& [distance, k] : order) {
     const ObstacleView& o = s.obstacles[k];
     colour(o.moving ? kThreat : kObstacle);
@@ -185,6 +186,10 @@ void draw_obstacles(const SceneSnapshot& s, const CameraView& v, const SceneMesh
         glTranslated(o.center.x(), o.center.y(), o.center.z());
         glScaled(o.size.x(), o.size.y(), o.size.z());
         draw_triangles(m.cube);
+        break;
+      case ShapeType::mesh:
+        glTranslated(o.center.x(), o.center.y(), o.center.z());
+        draw_triangles(flat_shaded(o.mesh->vertices, o.mesh->triangles));
         break;
     }
     glPopMatrix();
@@ -340,7 +345,11 @@ void draw_scene(const SceneSnapshot& scene, const CameraView& view, const SceneM
   glDisable(GL_CULL_FACE);
   glDisableClientState(GL_NORMAL_ARRAY);
   glDisableClientState(GL_VERTEX_ARRAY);
+  // The scenario's ground plane where it has one, else the reference grid at h = 0.
+  glPushMatrix();
+  glTranslated(0.0, 0.0, scene.ground.value_or(0.0));
   draw_ground(ground, spacing, ss);
+  glPopMatrix();
 
   draw_translucent(scene, ss);
 }

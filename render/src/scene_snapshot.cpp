@@ -16,6 +16,10 @@ void obstacle_bounds(const ObstacleView& o, Vec3& lo, Vec3& hi) {
       lo = o.center - 0.5 * o.size;
       hi = o.center + 0.5 * o.size;
       return;
+    case ShapeType::mesh:
+      lo = o.center + o.mesh->lo;
+      hi = o.center + o.mesh->hi;
+      return;
   }
   lo = hi = o.center;
 }

@@ -8,7 +8,7 @@ std::vector<ObstacleView> obstacle_views(const std::vector<ObstacleSpec>& obstac
   std::vector<ObstacleView> out;
   out.reserve(obstacles.size());
   for (const ObstacleSpec& o : obstacles)
-    out.push_back({o.shape, o.center_at(t), o.radius, o.z_min, o.z_max, o.size, o.motion.type != MotionType::fixed});
+    out.push_back({o.shape, o.center_at(t), o.radius, o.z_min, o.z_max, o.size, o.motion.type != MotionType::fixed, o.mesh});
   return out;
 }
 
@@ -21,6 +21,7 @@ SceneSnapshot snapshot_from_simulation(const Simulation& sim, int watched_uav) {
   s.order = sim.metrics().order;
   s.safety = sim.metrics().safety;
   s.obstacles = obstacle_views(sc.obstacles, s.t);
+  s.ground = sc.ground_height;
   const auto uavs = sim.uavs();
   const auto modes = sim.modes();
   s.uavs.reserve(uavs.size());

@@ -89,6 +89,14 @@ nlohmann::json obstacle_json(const ObstacleView& o) {
   if (o.shape != ShapeType::box) j["radius"] = o.radius;
   if (o.shape == ShapeType::cylinder) j["z"] = {o.z_min, o.z_max};
   if (o.shape == ShapeType::box) j["size"] = {o.size.x(), o.size.y(), o.size.z()};
+  if (o.shape == ShapeType::mesh) {  // obstacle-frame triangles about the centre
+    nlohmann::json v = nlohmann::json::array(), t = nlohmann::json::array();
+    for (const Vec3& p : o.mesh->vertices) v.insert(v.end(), {p.x(), p.y(), p.z()});
+    for (const auto& tri : o.mesh->triangles) t.insert(t.end(), {tri[0], tri[1], tri[2]});
+    j["vertices"] = std::move(v);
+    j["triangles"] = std::move(t);
+    j.erase("radius");
+  }
   return j;
 }
 

@@ -18,9 +18,12 @@ void field(std::string& line, double v) {
 
 ObstacleRow obstacle_row(const Simulation& sim, std::size_t k) {
   const ObstacleSpec& o = sim.scenario().obstacles[k];
-  // Boxes have no radius; their circumscribed horizontal radius is written.
-  return {o.center_at(sim.time()), o.shape == ShapeType::box ? 0.5 * std::hypot(o.size.x(), o.size.y()) : o.radius,
-          sim.obstacle_clearances()[k]};
+  // Boxes and meshes have no radius; the circle about the centre that holds
+  // their footprint is written (the mesh itself is in the copied scenario).
+  double radius = o.radius;
+  if (o.shape == ShapeType::box) radius = 0.5 * std::hypot(o.size.x(), o.size.y());
+  if (o.shape == ShapeType::mesh) radius = std::hypot(o.half_extents().x(), o.half_extents().y());
+  return {o.center_at(sim.time()), radius, sim.obstacle_clearances()[k]};
 }
 
 RunRecorder::RunRecorder(const std::filesystem::path& dir, const Scenario& scenario, bool record_series)

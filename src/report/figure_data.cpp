@@ -63,8 +63,19 @@ std::vector<double> leader_heading(const LeaderTrack& l) {
   return unwrap(raw);
 }
 
+/// A mesh obstacle as the figures draw it: its bounding box (c moves to the box's middle).
+ObstacleSpec as_drawn(const ObstacleSpec& o, Vec3& c) {
+  if (o.shape != ShapeType::mesh) return o;
+  ObstacleSpec box = o;
+  box.shape = ShapeType::box;
+  box.size = o.mesh->hi - o.mesh->lo;
+  c += 0.5 * (o.mesh->lo + o.mesh->hi);
+  return box;
+}
+
 /// Outline of an obstacle's horizontal footprint, grown by `grow` m, centred at c.
-std::vector<Vec2> footprint(const ObstacleSpec& o, const Vec3& c, double grow) {
+std::vector<Vec2> footprint(const ObstacleSpec& shape, Vec3 c, double grow) {
+  const ObstacleSpec o = as_drawn(shape, c);
   std::vector<Vec2> p;
   if (o.shape == ShapeType::box) {
     const double hx = o.size.x() / 2 + grow, hy = o.size.y() / 2 + grow;
@@ -87,7 +98,9 @@ void add_polygon(DataText& d, const std::vector<Vec2>& p) {
 
 /// Centre positions along the run, dense enough that consecutive footprints overlap.
 std::vector<Vec3> swept_centres(const ObstacleSpec& o, const std::vector<double>& times) {
-  const double step = 0.25 * (o.shape == ShapeType::box ? std::min(o.size.x(), o.size.y()) : 2 * o.radius);
+  Vec3 unused = Vec3::Zero();
+  const ObstacleSpec d = as_drawn(o, unused);
+  const double step = 0.25 * (d.shape == ShapeType::box ? std::min(d.size.x(), d.size.y()) : 2 * d.radius);
   std::vector<Vec3> out;
   for (std::size_t k = 0; k < times.size(); ++k) {
     const Vec3 c = o.center_at(times[k]);
@@ -110,7 +123,8 @@ void vertex(DataText& d, double x, double y, double z, const Extent& e) {
 }
 
 /// One obstacle surface as pm3d scans (single blank line between scans), cut to the extent's z band.
-void add_surface(DataText& d, const ObstacleSpec& o, const Vec3& c, const Extent& e) {
+void add_surface(DataText& d, const ObstacleSpec& shape, Vec3 c, const Extent& e) {
+  const ObstacleSpec o = as_drawn(shape, c);
   const double z0 = e.z0, z1 = e.z1;
   if (o.shape == ShapeType::cylinder) {
     const double lo = std::max(o.z_min + (c.z() - o.center.z()), z0),

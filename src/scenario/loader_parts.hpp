@@ -2,9 +2,10 @@
 // The parts of the scenario loader, one job per file: text_guards.cpp checks
 // the raw text before yaml-cpp parses it, overrides.cpp applies `--set`,
 // section_readers.cpp reads every section into the structs (whose members
-// hold the defaults), validate_scenario.cpp checks what spans sections, and
+// hold the defaults), mesh_obstacle_reader.cpp the OBJ obstacles and the ground, validate_scenario.cpp checks what spans sections, and
 // load_scenario.cpp puts them in order.
 
+#include <optional>
 #include <string>
 
 #include <yaml-cpp/yaml.h>
@@ -24,6 +25,13 @@ void apply_override(YAML::Node root, const Override& o, const std::string& sourc
 
 /// Reads and validates the whole scenario from its parsed top-level mapping.
 Scenario read_root(YAML::Node doc, const std::string& source, OverriddenPaths overridden);
+
+/// The keys of a `shape: mesh` obstacle after `shape` (file, position, yaw,
+/// scale): loads the OBJ file, relative to the scenario file's folder
+/// (mesh_obstacle_reader.cpp).
+void read_mesh_obstacle(YamlMap& m, ObstacleSpec& o);
+/// The top-level `ground: {height: H}`; none when absent.
+std::optional<double> read_ground(YamlMap& root);
 
 /// Checks that involve more than one key (v_min <= v_max, dt against the
 /// autopilot, obstacles clear of the initial box, ...).

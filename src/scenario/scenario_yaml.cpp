@@ -29,7 +29,15 @@ void emit_obstacle(YAML::Emitter& out, const ObstacleSpec& o) {
   const bool planar = o.shape == ShapeType::cylinder;
   out << YAML::Flow << YAML::BeginMap;
   out << YAML::Key << "shape" << YAML::Value << std::string(kShapeNames[static_cast<int>(o.shape)]);
-  emit_point(out, "center", o.center, planar);
+  if (o.shape == ShapeType::mesh) {
+    // The resolved (absolute) path: the copy in a run directory reads the same file.
+    out << YAML::Key << "file" << YAML::Value << YAML::DoubleQuoted << o.mesh->file;
+    emit_point(out, "position", o.center, false);
+    out << YAML::Key << "yaw" << YAML::Value << format_double(o.mesh->yaw);
+    out << YAML::Key << "scale" << YAML::Value << format_double(o.mesh->scale);
+  } else {
+    emit_point(out, "center", o.center, planar);
+  }
   switch (o.shape) {
     case ShapeType::cylinder:
       out << YAML::Key << "radius" << YAML::Value << format_double(o.radius);
@@ -41,6 +49,8 @@ void emit_obstacle(YAML::Emitter& out, const ObstacleSpec& o) {
       break;
     case ShapeType::box:
       emit_point(out, "size", o.size, false);
+      break;
+    case ShapeType::mesh:
       break;
   }
   if (o.motion.type != MotionType::fixed) {
@@ -149,6 +159,10 @@ std::string scenario_to_yaml(const Scenario& s) {
   out << YAML::Key << "obstacles" << YAML::Value << YAML::BeginSeq;
   for (const auto& o : s.obstacles) emit_obstacle(out, o);
   out << YAML::EndSeq;
+  if (s.ground_height) {
+    out << YAML::Key << "ground" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "height"
+        << YAML::Value << format_double(*s.ground_height) << YAML::EndMap;
+  }
   out << YAML::EndMap;
   return std::string(out.c_str()) + "\n";
 }

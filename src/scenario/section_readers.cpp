@@ -78,6 +78,9 @@ ObstacleSpec read_obstacle(YamlMap& m) {
       o.size = {s[0], s[1], s[2]};
       break;
     }
+    case ShapeType::mesh:
+      read_mesh_obstacle(m, o);
+      break;
   }
   if (m.has("motion")) {
     YamlMap mm = m.map("motion");
@@ -281,6 +284,7 @@ Scenario read_root(YAML::Node doc, const std::string& source, OverriddenPaths ov
     s.leader = read_leader(m);
   }
   read_obstacles(root, s.obstacles);
+  s.ground_height = read_ground(root);
   root.finish();
   validate_cross_fields(s, root);
   return s;

@@ -46,6 +46,8 @@ void validate_cross_fields(const Scenario& s, YamlMap& root) {
   // No obstacle may overlap the box the swarm starts in (inflated by the body radius).
   const Vec3 lo(in.x.lo - v.body_radius, in.y.lo - v.body_radius, in.h.lo - v.body_radius);
   const Vec3 hi(in.x.hi + v.body_radius, in.y.hi + v.body_radius, in.h.hi + v.body_radius);
+  if (s.ground_height && lo.z() <= *s.ground_height)
+    root.fail("ground", "the swarm's initial box (h from " + format_double(in.h.lo) + ", less the body radius) reaches the ground at height " + format_double(*s.ground_height));
   for (std::size_t i = 0; i < s.obstacles.size(); ++i) {
     const ObstacleSpec& o = s.obstacles[i];
     const Vec3 c = o.center_at(0.0);
@@ -62,6 +64,11 @@ void validate_cross_fields(const Scenario& s, YamlMap& root) {
       case ShapeType::box: {
         const Vec3 e = o.half_extents() + Vec3::Constant(s.safety_margin);
         overlap = ((c - e).array() <= hi.array()).all() && ((c + e).array() >= lo.array()).all();
+        break;
+      }
+      case ShapeType::mesh: {  // its bounding box, grown by the margin
+        const Vec3 m = Vec3::Constant(s.safety_margin);
+        overlap = ((c + o.mesh->lo - m).array() <= hi.array()).all() && ((c + o.mesh->hi + m).array() >= lo.array()).all();
         break;
       }
     }

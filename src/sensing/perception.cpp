@@ -3,10 +3,13 @@
 #include <algorithm>
 #include <cmath>
 
+#include "starling/sensing/wall_chain.hpp"
+
 namespace starling {
 
-Perception::Perception(const SensorConfig& config)
+Perception::Perception(const SensorConfig& config, std::optional<double> ground_height)
     : config_(config),
+      ground_height_(ground_height),
       // The hits of a fitted circle lie on it to within the range noise and
       // the tessellation; 5 cm of slack covers the fit's own error.
       fit_tolerance_(0.05 + 4.0 * config.range_noise + config.mesh_tolerance),
@@ -23,17 +26,28 @@ void Perception::update(const RayFan& fan, const SensorReading& reading, Percept
   view.heading = reading.heading;
   view.range = config_.range;
   view.half_fov = 0.5 * config_.fov_deg * kPi / 180.0;
+  const std::size_t n = fan.size();
+  std::span<const double> ranges = reading.ranges;
+  const double cp = std::cos(reading.heading), sp = std::sin(reading.heading);
+  if (ground_height_) {
+    // The UAV knows the ground's height (docs/MODEL.md, Sensing): a return
+    // there is ground, not an obstacle, and takes no part in segmentation.
+    s.ranges.assign(reading.ranges.begin(), reading.ranges.end());
+    for (std::size_t r = 0; r < n; ++r)
+      if (std::isfinite(s.ranges[r]) &&
+          (reading.origin + s.ranges[r] * fan.direction(r, cp, sp)).z() <= *ground_height_ + fit_tolerance_)
+        s.ranges[r] = kNoReturn;
+    ranges = s.ranges;
+  }
   // Most readings of a swarm in open air return nothing: no segmentation then.
-  if (std::none_of(reading.ranges.begin(), reading.ranges.end(), [](double r) { return std::isfinite(r); })) {
+  if (std::none_of(ranges.begin(), ranges.end(), [](double r) { return std::isfinite(r); })) {
     if (tracker_.track_count() > 0) tracker_.update(view, {});
     return;
   }
-  const std::size_t n = fan.size();
   s.points.resize(n);
-  const double cp = std::cos(reading.heading), sp = std::sin(reading.heading);
   for (std::size_t r = 0; r < n; ++r)
-    if (std::isfinite(reading.ranges[r])) s.points[r] = reading.origin + reading.ranges[r] * fan.direction(r, cp, sp);
-  const int clusters = segment_scan(fan, reading.ranges, s.points, segmentation_, s.labels);
+    if (std::isfinite(ranges[r])) s.points[r] = reading.origin + ranges[r] * fan.direction(r, cp, sp);
+  const int clusters = segment_scan(fan, ranges, s.points, segmentation_, s.labels);
 
   // Per cluster, the ring(s) closest to horizontal among its hits: the
   // cross-section at the UAV's own altitude where the obstacle has one.
@@ -89,11 +103,22 @@ void Perception::update(const RayFan& fan, const SensorReading& reading, Percept
     host.circle = estimate_circle(s.merged_points, viewpoint, fan.azimuth_step(), fit_tolerance_);
     host.hits = static_cast<int>(s.merged_points.size());
   }
-  std::size_t kept = 0;
-  for (int c = 0; c < clusters; ++c)
-    if (s.merged_into[static_cast<std::size_t>(c)] < 0) s.clusters[kept++] = s.clusters[static_cast<std::size_t>(c)];
-  s.clusters.resize(kept);
-  tracker_.update(view, s.clusters);
+  // What the tracker gets: the clusters that were not merged, a wall or a
+  // building (an unfitted, huge extent circle) as a chain of small circles.
+  s.measurements.clear();
+  for (int c = 0; c < clusters; ++c) {
+    if (s.merged_into[static_cast<std::size_t>(c)] >= 0) continue;
+    const ClusterMeasurement& m = s.clusters[static_cast<std::size_t>(c)];
+    if (may_be_wall(m.circle)) {
+      sort_by_bearing(points_of(c), viewpoint, s.merged_points);
+      if (is_polygonal(s.merged_points, fit_tolerance_)) {
+        append_chain(s.merged_points, s.measurements);
+        continue;
+      }
+    }
+    s.measurements.push_back(m);
+  }
+  tracker_.update(view, s.measurements);
 }
 
 void Perception::update_from_truth(double t, std::span<const ObstacleEstimate> estimates) {

@@ -25,7 +25,8 @@ ScanCounts RangeSensor::scan_labelled(const CollisionWorld& world, const Vec3& p
   if (struck) struck->assign(rays.size(), -1);
   ScanCounts counts;
   world.obstacles_near(position, config_.range, candidates);
-  if (candidates.empty()) return counts;
+  const bool ground = world.ground_height().has_value();
+  if (candidates.empty() && !ground) return counts;
   // Azimuth windows of the candidates' horizontal bounding circles, as
   // (unit bearing, cosine of the half-width): a ray outside every window
   // cannot hit anything and is not cast. Inside a circle every azimuth counts.
@@ -71,6 +72,12 @@ ScanCounts RangeSensor::scan_labelled(const CollisionWorld& world, const Vec3& p
     if (struck) (*struck)[r] = hit.obstacle;
     ++counts.returns;
   };
+  // The ground plane, analytic, where it is nearer than the obstacle hit.
+  const auto with_ground = [&](RayHit hit, const Vec3& end) {
+    if (!ground) return hit;
+    const RayHit g = world.cast_ground(position, end);
+    return g.hit && (!hit.hit || g.distance < hit.distance) ? g : hit;
+  };
   const double cp = std::cos(psi), sp = std::sin(psi);
   const int columns = fan_.columns();
   for (int c = 0; c < columns; ++c) {
@@ -78,7 +85,8 @@ ScanCounts RangeSensor::scan_labelled(const CollisionWorld& world, const Vec3& p
     bool near_prism = everywhere, near_other = everywhere;
     for (const Window& w : windows)
       if (h.dot(w.bearing) >= w.cos_half) (w.prism ? near_prism : near_other) = true;
-    if (!near_prism && !near_other) continue;
+    const bool near_any = near_prism || near_other;
+    if (!near_any && !ground) continue;
     // Outside every obstacle's footprint, the column's rays first meet a prism
     // side where its horizontal ray first crosses a footprint, unless they
     // pass above or below it there: one Bullet ray serves the whole column.
@@ -87,8 +95,12 @@ ScanCounts RangeSensor::scan_labelled(const CollisionWorld& world, const Vec3& p
       const std::size_t r = static_cast<std::size_t>(ring * columns + c);
       const RayFan::Ray& d = rays[r];
       const Vec3 end = position + config_.range * Vec3(d.cos_el * h.x(), d.cos_el * h.y(), d.sin_el);
+      if (!near_any) {
+        deliver(r, world.cast_ground(position, end));
+        continue;
+      }
       if (everywhere) {
-        deliver(r, world.cast_ray(position, end, candidates));
+        deliver(r, with_ground(world.cast_ray(position, end, candidates), end));
         continue;
       }
       RayHit hit;
@@ -104,7 +116,7 @@ ScanCounts RangeSensor::scan_labelled(const CollisionWorld& world, const Vec3& p
         const RayHit o = world.cast_ray(position, end, others);
         if (o.hit && (!hit.hit || o.distance < hit.distance)) hit = o;
       }
-      deliver(r, hit);
+      deliver(r, with_ground(hit, end));
     }
   }
   return counts;

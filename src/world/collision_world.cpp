@@ -8,6 +8,7 @@
 #include <cassert>
 #include <cmath>
 #include <cstdint>
+#include <optional>
 
 #include "world/surface_mesh.hpp"
 
@@ -20,9 +21,14 @@ namespace {
 
 // Collision filter groups. Physical obstacle shapes take part in no pair
 // tests (they are ray targets only); zones are tested against UAV bodies.
+// A mesh's zone is its own triangles tested against the UAV body grown by the
+// safety margin (kGroupUavMargin): the same set of positions as the mesh
+// inflated by the margin, computed exactly by sphere-triangle tests.
 constexpr int kGroupUav = 1 << 0;
 constexpr int kGroupObstacle = 1 << 1;
 constexpr int kGroupZone = 1 << 2;
+constexpr int kGroupUavMargin = 1 << 3;
+constexpr int kGroupMeshZone = 1 << 4;
 
 // User index encoding: UAVs are >= 0, obstacle objects -(index + 1).
 int obstacle_tag(int index) { return -(index + 1); }
@@ -38,8 +44,17 @@ std::unique_ptr<btCollisionShape> make_shape(const ObstacleSpec& o, double infla
       return std::make_unique<btSphereShape>(o.radius + inflate);
     case ShapeType::box:
       return std::make_unique<btBoxShape>(to_bt(0.5 * o.size + Vec3::Constant(inflate)));
+    case ShapeType::mesh:
+      break;  // its triangles (make_triangle_mesh), never inflated
   }
   return nullptr;
+}
+
+/// The obstacle-frame triangles of a mesh obstacle, exact (no tessellation).
+std::unique_ptr<btTriangleMesh> make_triangle_mesh(const MeshGeometry& g) {
+  auto m = std::make_unique<btTriangleMesh>();
+  for (int t = 0; t < g.triangle_count(); ++t) m->addTriangle(to_bt(g.vertex(t, 0)), to_bt(g.vertex(t, 1)), to_bt(g.vertex(t, 2)));
+  return m;
 }
 
 }  // namespace
@@ -55,6 +70,9 @@ struct CollisionWorld::Impl {
   // Ray targets when tessellated: one unit mesh per shape type, scaled per obstacle.
   std::vector<SurfaceMesh> unit_meshes;  // index = ShapeType
   std::vector<std::unique_ptr<btScaledBvhTriangleMeshShape>> scaled_meshes;
+  // Mesh obstacles: their own triangles and BVH, ray target and zone alike.
+  std::vector<std::unique_ptr<btTriangleMesh>> obj_triangles;
+  std::vector<std::unique_ptr<btBvhTriangleMeshShape>> obj_shapes;
   std::vector<std::unique_ptr<btCollisionObject>> obstacle_objects;  // physical, index = obstacle
   std::vector<std::unique_ptr<btCollisionObject>> zone_objects;      // inflated, index = obstacle
   std::vector<btVector3> aabb_min, aabb_max;  // physical obstacles, refreshed by sync()
@@ -69,7 +87,7 @@ struct CollisionWorld::Impl {
   /// (cylinder, in the horizontal plane) or sphere; boxes rely on their AABB.
   bool may_hit(std::size_t k, const Vec3& from, const Vec3& to) const {
     const ObstacleSpec& o = specs[k];
-    if (o.shape == ShapeType::box) return true;
+    if (o.shape == ShapeType::box || o.shape == ShapeType::mesh) return true;
     const bool planar = o.shape == ShapeType::cylinder;
     Vec3 d = to - from, c = centers[k] - from;
     if (planar) d.z() = c.z() = 0.0;
@@ -88,8 +106,16 @@ struct CollisionWorld::Impl {
   };
   std::vector<Pending> pending;  // created, not yet in the world (until the first sync)
   std::vector<std::unique_ptr<btCollisionObject>> uav_objects;
+  // Only with mesh obstacles: per UAV, its body grown by the safety margin.
+  std::unique_ptr<btSphereShape> margin_shape;
+  std::vector<std::unique_ptr<btCollisionObject>> margin_objects;
+  std::optional<double> ground;  ///< m, height of the ground plane
+  std::unique_ptr<btStaticPlaneShape> ground_shape;
+  std::unique_ptr<btCollisionObject> ground_object;
 
   ~Impl() {
+    if (ground_object) world.removeCollisionObject(ground_object.get());
+    for (auto& o : margin_objects) world.removeCollisionObject(o.get());
     for (auto& o : uav_objects) world.removeCollisionObject(o.get());
     for (auto& o : zone_objects) world.removeCollisionObject(o.get());
     for (auto& o : obstacle_objects) world.removeCollisionObject(o.get());
@@ -97,7 +123,7 @@ struct CollisionWorld::Impl {
 };
 
 CollisionWorld::CollisionWorld(const std::vector<ObstacleSpec>& obstacles, int uav_count, double body_radius,
-                               double safety_margin, double ray_mesh_tolerance)
+                               double safety_margin, double ray_mesh_tolerance, std::optional<double> ground)
     : impl_(std::make_unique<Impl>()) {
   Impl& w = *impl_;
   // Objects enter the world in the first sync(), already at their places.
@@ -112,6 +138,7 @@ CollisionWorld::CollisionWorld(const std::vector<ObstacleSpec>& obstacles, int u
     // so every scaled copy keeps its chord error within the tolerance.
     double largest[3] = {0.0, 0.0, 0.0};
     for (const ObstacleSpec& o : obstacles) {
+      if (o.shape == ShapeType::mesh) continue;
       auto& r = largest[static_cast<std::size_t>(o.shape)];
       r = std::max(r, o.radius);
     }
@@ -132,6 +159,13 @@ CollisionWorld::CollisionWorld(const std::vector<ObstacleSpec>& obstacles, int u
       w.pending.push_back({obj.get(), group, mask});
       into.push_back(std::move(obj));
     };
+    if (obstacles[i].shape == ShapeType::mesh) {
+      w.obj_triangles.push_back(make_triangle_mesh(*obstacles[i].mesh));
+      w.obj_shapes.push_back(std::make_unique<btBvhTriangleMeshShape>(w.obj_triangles.back().get(), true));
+      add(w.obj_shapes.back().get(), kGroupObstacle, 0, w.obstacle_objects);
+      add(w.obj_shapes.back().get(), kGroupMeshZone, kGroupUavMargin, w.zone_objects);
+      continue;
+    }
     // Ray target: the tessellated surface, or the exact convex shape (tolerance 0).
     if (ray_mesh_tolerance > 0.0) {
       const SurfaceMesh& unit = w.unit_meshes[static_cast<std::size_t>(obstacles[i].shape)];
@@ -152,6 +186,27 @@ CollisionWorld::CollisionWorld(const std::vector<ObstacleSpec>& obstacles, int u
     obj->setCollisionFlags(btCollisionObject::CF_KINEMATIC_OBJECT);
     w.pending.push_back({obj.get(), kGroupUav, kGroupUav | kGroupZone});
     w.uav_objects.push_back(std::move(obj));
+  }
+  if (!w.obj_shapes.empty()) {
+    w.margin_shape = std::make_unique<btSphereShape>(body_radius + safety_margin);
+    for (int i = 0; i < uav_count; ++i) {
+      auto obj = std::make_unique<btCollisionObject>();
+      obj->setCollisionShape(w.margin_shape.get());
+      obj->setUserIndex(i);
+      obj->setCollisionFlags(btCollisionObject::CF_KINEMATIC_OBJECT);
+      w.pending.push_back({obj.get(), kGroupUavMargin, kGroupMeshZone});
+      w.margin_objects.push_back(std::move(obj));
+    }
+  }
+  if (ground) {
+    // The ground's zone is the plane itself: a UAV body touching it has crashed.
+    w.ground = ground;
+    w.ground_shape = std::make_unique<btStaticPlaneShape>(btVector3(0, 0, 1), *ground);
+    w.ground_object = std::make_unique<btCollisionObject>();
+    w.ground_object->setCollisionShape(w.ground_shape.get());
+    w.ground_object->setUserIndex(obstacle_tag(static_cast<int>(obstacles.size())));
+    w.ground_object->setCollisionFlags(btCollisionObject::CF_STATIC_OBJECT);
+    w.pending.push_back({w.ground_object.get(), kGroupZone, kGroupUav});
   }
 }
 
@@ -182,6 +237,7 @@ void CollisionWorld::sync(double t, std::span<const Vec3> uav_positions) {
   for (std::size_t i = 0; i < uav_positions.size(); ++i) {
     tr.setOrigin(to_bt(uav_positions[i]));
     w.uav_objects[i]->setWorldTransform(tr);
+    if (!w.margin_objects.empty()) w.margin_objects[i]->setWorldTransform(tr);
   }
   for (const Impl::Pending& p : w.pending) w.world.addCollisionObject(p.object, p.group, p.mask);
   w.pending.clear();
@@ -206,6 +262,10 @@ void CollisionWorld::obstacles_near(const Vec3& p, double radius, std::vector<in
 HorizontalBound CollisionWorld::horizontal_bound(int k) const {
   const auto i = static_cast<std::size_t>(k);
   const ObstacleSpec& o = impl_->specs[i];
+  if (o.shape == ShapeType::mesh) {  // the circle about the footprint's bounding box
+    const Vec3 mid = 0.5 * (o.mesh->lo + o.mesh->hi), half = 0.5 * (o.mesh->hi - o.mesh->lo);
+    return {horizontal(impl_->centers[i] + mid), std::hypot(half.x(), half.y())};
+  }
   const double r = o.shape == ShapeType::box ? std::hypot(0.5 * o.size.x(), 0.5 * o.size.y()) : o.radius;
   return {horizontal(impl_->centers[i]), r};
 }
@@ -248,8 +308,9 @@ double CollisionWorld::Impl::nearest_fraction(std::span<const int> candidates, R
     btCollisionWorld::ClosestRayResultCallback cb(a, b);
     // Only outward faces count, so a ray starting inside an obstacle sees
     // nothing, as with the exact convex shapes. Otherwise it hits the far
-    // wall from within and the circle fit of those hits is garbage.
-    cb.m_flags |= btTriangleRaycastCallback::kF_FilterBackfaces;
+    // wall from within and the circle fit of those hits is garbage. Not for
+    // OBJ meshes: their winding is the file's, and a lone wall has two sides.
+    if (w.specs[k].shape != ShapeType::mesh) cb.m_flags |= btTriangleRaycastCallback::kF_FilterBackfaces;
     btCollisionWorld::rayTestSingle(from_tr, to_tr, const_cast<btCollisionObject*>(obj), obj->getCollisionShape(),
                                     obj->getWorldTransform(), cb);
     if (cb.hasHit() && cb.m_closestHitFraction < best_fraction) {
@@ -273,7 +334,22 @@ RayHit CollisionWorld::cast_ray(const Vec3& from, const Vec3& to, std::span<cons
 }
 
 bool CollisionWorld::is_vertical_prism(int k) const {
-  return impl_->specs[static_cast<std::size_t>(k)].shape != ShapeType::sphere;
+  const ShapeType shape = impl_->specs[static_cast<std::size_t>(k)].shape;
+  return shape == ShapeType::cylinder || shape == ShapeType::box;
+}
+
+std::optional<double> CollisionWorld::ground_height() const { return impl_->ground; }
+
+RayHit CollisionWorld::cast_ground(const Vec3& from, const Vec3& to) const {
+  RayHit hit;
+  if (!impl_->ground || to.z() >= from.z() || from.z() < *impl_->ground || to.z() > *impl_->ground) return hit;
+  const double fraction = (from.z() - *impl_->ground) / (from.z() - to.z());
+  hit.hit = true;
+  hit.point = from + fraction * (to - from);
+  hit.point.z() = *impl_->ground;
+  hit.distance = fraction * (to - from).norm();
+  hit.obstacle = kGroundHit;
+  return hit;
 }
 
 VerticalExtent CollisionWorld::vertical_extent(int k) const {

@@ -78,6 +78,8 @@ Vec3 ObstacleSpec::half_extents() const {
       return Vec3::Constant(radius);
     case ShapeType::box:
       return 0.5 * size;
+    case ShapeType::mesh:
+      return mesh->lo.cwiseAbs().cwiseMax(mesh->hi.cwiseAbs());
   }
   return Vec3::Zero();
 }
@@ -97,6 +99,8 @@ double ObstacleSpec::signed_distance_from(const Vec3& p, const Vec3& c) const {
       const Vec3 q = (p - c).cwiseAbs() - 0.5 * size;
       return q.cwiseMax(0.0).norm() + std::min(q.maxCoeff(), 0.0);
     }
+    case ShapeType::mesh:
+      return starling::signed_distance(*mesh, p - c);
   }
   return 0.0;
 }
@@ -112,6 +116,10 @@ double ObstacleSpec::cross_section_radius(double h, double t) const {
     }
     case ShapeType::box:
       return std::fabs(h - c.z()) <= 0.5 * size.z() ? 0.5 * std::hypot(size.x(), size.y()) : 0.0;
+    case ShapeType::mesh: {
+      const Vec3 e = half_extents();
+      return h >= c.z() + mesh->lo.z() && h <= c.z() + mesh->hi.z() ? std::hypot(e.x(), e.y()) : 0.0;
+    }
   }
   return 0.0;
 }

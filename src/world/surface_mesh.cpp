@@ -73,6 +73,7 @@ SurfaceMesh make_unit_surface_mesh(ShapeType shape, int segments) {
       add_sphere(*mesh.triangles, 1.0, std::min(segments, kMaxSphereSegments));
       break;
     case ShapeType::box:
+    case ShapeType::mesh:  // never asked for: a mesh obstacle has its own triangles
       add_box(*mesh.triangles, Vec3::Ones());
       break;
   }
@@ -88,6 +89,8 @@ btVector3 surface_scale(const ObstacleSpec& o) {
       return {o.radius, o.radius, o.radius};
     case ShapeType::box:
       return {0.5 * o.size.x(), 0.5 * o.size.y(), 0.5 * o.size.z()};
+    case ShapeType::mesh:
+      break;
   }
   return {1, 1, 1};
 }

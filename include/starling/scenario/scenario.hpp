@@ -4,6 +4,7 @@
 // scenario is immutable input to the simulation.
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -63,6 +64,7 @@ struct Scenario {
   std::vector<FaultSpec> faults;  ///< in file order
   LeaderConfig leader;
   std::vector<ObstacleSpec> obstacles;
+  std::optional<double> ground_height;  ///< m, `ground.height`: a plane rays hit and UAVs crash into; none when absent
 
   /// Number of integration steps: duration / dt, exact by validation.
   std::int64_t step_count() const;

@@ -3,6 +3,7 @@
 // alone, segmentation into clusters, a circle per cluster, and tracks with
 // ids of perception's own making. No object identity reaches it.
 
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -23,6 +24,8 @@ struct PerceptionScratch {
   std::vector<Vec2> cluster_points;
   std::vector<int> merged_into;
   std::vector<Vec2> merged_points;
+  std::vector<ClusterMeasurement> measurements;  ///< what the tracker gets (chains of walls expanded)
+  std::vector<double> ranges;                    ///< the reading without its ground returns
 
   /// Room for a reading of `rays` (no cluster has more rays, nor a scan more clusters).
   void reserve(std::size_t rays) {
@@ -35,12 +38,16 @@ struct PerceptionScratch {
     cluster_points.reserve(rays);
     merged_into.reserve(rays);
     merged_points.reserve(rays);
+    measurements.reserve(rays);
+    ranges.reserve(rays);
   }
 };
 
 class Perception {
  public:
-  explicit Perception(const SensorConfig& config);
+  /// `ground_height`: the known height of the ground plane (none: no ground);
+  /// returns there are ground, not obstacles.
+  explicit Perception(const SensorConfig& config, std::optional<double> ground_height = std::nullopt);
 
   /// Takes a reading of the ray fan `fan` (the range sensor's).
   void update(const RayFan& fan, const SensorReading& reading, PerceptionScratch& scratch);
@@ -60,6 +67,7 @@ class Perception {
 
  private:
   SensorConfig config_;
+  std::optional<double> ground_height_;
   SegmentationParams segmentation_;
   double fit_tolerance_;
   Tracker tracker_;

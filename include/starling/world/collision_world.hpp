@@ -8,9 +8,14 @@
 // safety_margin), which UAV bodies are contact-tested against. UAV bodies are
 // spheres. Ray targets are BVH triangle meshes of the surface with chord error
 // below `ray_mesh_tolerance` (m), or the exact convex shapes when it is 0.
+// A mesh obstacle (OBJ) is its exact triangles in one BVH, for rays and for
+// its zone, which is tested against the UAV body grown by the margin. The
+// optional ground is a plane: rays hit it analytically (cast_ground) and a
+// UAV body touching it is an obstacle contact (its zone has no margin).
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -19,16 +24,19 @@
 
 namespace starling {
 
+/// RayHit::obstacle of a ray that struck the ground.
+inline constexpr int kGroundHit = -2;
+
 struct RayHit {
   bool hit = false;
   double distance = 0.0;         ///< m from the ray origin
   Vec3 point = Vec3::Zero();     ///< m, world frame
-  int obstacle = -1;             ///< index into the scenario's obstacle list
+  int obstacle = -1;             ///< index into the scenario's obstacle list; kGroundHit: the ground
 };
 
 /// Contacts found by Bullet's narrowphase in one step.
 struct ContactReport {
-  int obstacle_pairs = 0;            ///< (UAV, obstacle zone) pairs in penetration
+  int obstacle_pairs = 0;            ///< (UAV, obstacle zone or ground) pairs in penetration
   int uav_pairs = 0;                 ///< UAV-UAV body pairs in penetration
   std::vector<std::uint8_t> in_zone; ///< per UAV: 1 if its body touches any obstacle zone
 };
@@ -48,7 +56,8 @@ struct HorizontalBound {
 class CollisionWorld {
  public:
   CollisionWorld(const std::vector<ObstacleSpec>& obstacles, int uav_count, double body_radius,
-                 double safety_margin, double ray_mesh_tolerance = kDefaultRayMeshTolerance);
+                 double safety_margin, double ray_mesh_tolerance = kDefaultRayMeshTolerance,
+                 std::optional<double> ground_height = std::nullopt);
   ~CollisionWorld();
   CollisionWorld(const CollisionWorld&) = delete;
   CollisionWorld& operator=(const CollisionWorld&) = delete;
@@ -69,6 +78,12 @@ class CollisionWorld {
   /// Nearest hit of the segment from -> to against the given obstacles only
   /// (Bullet's rayTestSingle per candidate). Thread-safe (read-only).
   RayHit cast_ray(const Vec3& from, const Vec3& to, std::span<const int> candidates) const;
+
+  /// Height of the ground plane, m; none without ground.
+  std::optional<double> ground_height() const;
+  /// Where the segment from -> to (going down) meets the ground plane;
+  /// obstacle = kGroundHit. No hit without ground or when it ends above it.
+  RayHit cast_ground(const Vec3& from, const Vec3& to) const;
 
   /// Whether obstacle k is a vertical prism (cylinder, box): its side is
   /// vertical everywhere, so where a ray meets the side depends only on the

@@ -3,15 +3,17 @@
 // Pure functions of time: where an obstacle is at t never depends on stepping.
 
 #include <array>
+#include <memory>
 #include <string_view>
 #include <vector>
 
 #include "starling/common/math.hpp"
+#include "starling/world/mesh_geometry.hpp"
 
 namespace starling {
 
-enum class ShapeType { cylinder, sphere, box };
-inline constexpr std::array<std::string_view, 3> kShapeNames = {"cylinder", "sphere", "box"};
+enum class ShapeType { cylinder, sphere, box, mesh };
+inline constexpr std::array<std::string_view, 4> kShapeNames = {"cylinder", "sphere", "box", "mesh"};
 
 enum class MotionType { fixed, constant_velocity, back_and_forth, waypoint_loop };
 inline constexpr std::array<std::string_view, 4> kMotionNames = {"static", "constant_velocity", "back_and_forth",
@@ -29,11 +31,12 @@ struct MotionSpec {
 
 struct ObstacleSpec {
   ShapeType shape = ShapeType::cylinder;
-  Vec3 center = Vec3::Zero();  ///< m; for a cylinder (x, y, middle of its z range)
+  Vec3 center = Vec3::Zero();  ///< m; for a cylinder (x, y, middle of its z range); a mesh: its origin (`position`)
   double radius = 0.0;         ///< m, cylinder and sphere
   double z_min = 0.0;          ///< m, cylinder bottom
   double z_max = 0.0;          ///< m, cylinder top
   Vec3 size = Vec3::Zero();    ///< m, box edge lengths (axis-aligned)
+  std::shared_ptr<const MeshGeometry> mesh;  ///< mesh: the triangles about `center` (shared by copies)
   MotionSpec motion;
 
   /// Centre at time t (s) along the scripted path.
@@ -45,9 +48,11 @@ struct ObstacleSpec {
   /// The same with the centre already known (e.g. computed once per step).
   double signed_distance_from(const Vec3& p, const Vec3& center) const;
   /// Radius of the horizontal cross-section seen at altitude h (0 if none);
-  /// a box is described by its circumscribed circle.
+  /// a box is described by its circumscribed circle, a mesh by the circle
+  /// about its origin that contains its footprint.
   double cross_section_radius(double h, double t) const;
-  /// Half extents of the axis-aligned bounding box, m.
+  /// Half extents of the axis-aligned bounding box about the centre, m (a
+  /// mesh's box is the smallest one centred on its origin that holds it).
   Vec3 half_extents() const;
 };
 

@@ -1,8 +1,12 @@
 #pragma once
-// Triangle meshes for the renderer, loaded from Wavefront OBJ with tinyobjloader.
+// Triangle meshes for the renderer, from Wavefront OBJ (the world's reader, obj_file.hpp).
 
+#include <array>
 #include <filesystem>
+#include <span>
 #include <vector>
+
+#include "starling/world/obj_file.hpp"
 
 namespace starling::render {
 
@@ -17,7 +21,10 @@ struct TriangleMesh {
   int vertex_count() const { return static_cast<int>(positions.size() / 3); }
 };
 
-/// Loads an OBJ file (polygons are triangulated; materials are ignored).
+/// Flat-shaded triangles of an OBJ file (mesh obstacles, the UAV).
+TriangleMesh flat_shaded(std::span<const Vec3> vertices, std::span<const std::array<int, 3>> triangles);
+
+/// Loads an OBJ file through read_obj_file (polygons are triangulated; materials are ignored).
 /// Throws InputError naming the file if it is missing, does not parse, has
 /// no faces, or has an index or coordinate that is out of range or not finite.
 TriangleMesh load_obj_mesh(const std::filesystem::path& file);

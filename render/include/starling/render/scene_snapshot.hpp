@@ -4,6 +4,7 @@
 // a recorded run directory (recorded_run.hpp) alike. World frame of
 // docs/MODEL.md: x, y horizontal, h (= z) up, metres; headings CCW from +x.
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -23,6 +24,7 @@ struct ObstacleView {
   double z_max = 0.0;          ///< m, cylinder top
   Vec3 size = Vec3::Zero();    ///< m, box edge lengths (axis-aligned)
   bool moving = false;         ///< scripted motion (drawn in the threat colour)
+  std::shared_ptr<const MeshGeometry> mesh;  ///< mesh: triangles about `center`
 };
 
 /// Axis-aligned bounds of the obstacle as drawn, m.
@@ -50,6 +52,7 @@ struct SceneSnapshot {
   double order = 1.0;           ///< order parameter Phi (overlay)
   double safety = 1.0;          ///< safety Phi_s (overlay)
   std::vector<ObstacleView> obstacles;
+  std::optional<double> ground;  ///< m, height of the scenario's ground plane (none: the grid at 0 is only a reference)
   std::vector<UavView> uavs;    ///< by id
   /// Per UAV (same index as uavs), past positions oldest first; may be empty.
   std::vector<std::vector<Vec3>> trails;
