@@ -70,6 +70,7 @@ var StarlingData = (function () {
   function clearance(o, c, p) {
     var dx = p[0] - c[0], dy = p[1] - c[1], dz = p[2] - c[2];
     if (o.shape === 'sphere') return Math.sqrt(dx * dx + dy * dy + dz * dz) - o.radius;
+    if (o.shape === 'mesh') return meshBoxClearance(o, dx, dy, dz);
     if (o.shape === 'cylinder') {
       var r = Math.sqrt(dx * dx + dy * dy) - o.radius;
       var h = Math.max(o.z[0] - p[2], p[2] - o.z[1]);
@@ -78,6 +79,20 @@ var StarlingData = (function () {
     var qx = Math.abs(dx) - o.size[0] / 2, qy = Math.abs(dy) - o.size[1] / 2, qz = Math.abs(dz) - o.size[2] / 2;
     var m = Math.max(qx, 0), n = Math.max(qy, 0), l = Math.max(qz, 0);
     return Math.sqrt(m * m + n * n + l * l) + Math.min(Math.max(qx, qy, qz), 0);
+  }
+  // A mesh's clearance in the viewer is to its bounding box (a lower bound of the
+  // true distance; the run's metrics use the triangles).
+  function meshBoxClearance(o, dx, dy, dz) {
+    if (!o.lo) {
+      o.lo = [Infinity, Infinity, Infinity]; o.hi = [-Infinity, -Infinity, -Infinity];
+      for (var i = 0; i < o.vertices.length; ++i) {
+        o.lo[i % 3] = Math.min(o.lo[i % 3], o.vertices[i]); o.hi[i % 3] = Math.max(o.hi[i % 3], o.vertices[i]);
+      }
+    }
+    var p = [dx, dy, dz], q = [0, 0, 0];
+    for (var k = 0; k < 3; ++k) q[k] = Math.max(o.lo[k] - p[k], p[k] - o.hi[k]);
+    var m = Math.max(q[0], 0), n = Math.max(q[1], 0), l = Math.max(q[2], 0);
+    return Math.sqrt(m * m + n * n + l * l) + Math.min(Math.max(q[0], q[1], q[2]), 0);
   }
   function outside(a, b) {
     if (a <= 0 && b <= 0) return Math.max(a, b);

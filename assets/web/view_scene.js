@@ -56,6 +56,11 @@ var StarlingScene = (function () {
   }
   function halfExtents(o, grow) {
     grow = grow || 0;
+    if (o.shape === 'mesh') {  // the box about the centre that holds the triangles
+      var e = [0, 0, 0];
+      for (var i = 0; i < o.vertices.length; ++i) e[i % 3] = Math.max(e[i % 3], Math.abs(o.vertices[i]));
+      return [e[0] + grow, e[1] + grow, e[2] + grow];
+    }
     if (o.shape === 'box') return [o.size[0] / 2 + grow, o.size[1] / 2 + grow, o.size[2] / 2 + grow];
     if (o.shape === 'sphere') return [o.radius + grow, o.radius + grow, o.radius + grow];
     return [o.radius + grow, o.radius + grow, (o.z[1] - o.z[0]) / 2 + grow];
@@ -68,20 +73,31 @@ var StarlingScene = (function () {
     var cx = Math.round((b.lo[0] + b.hi[0]) / 2 / step) * step, cy = Math.round((b.lo[1] + b.hi[1]) / 2 / step) * step;
     var plane = new THREE.Mesh(new THREE.PlaneBufferGeometry(size, size),
                                new THREE.MeshBasicMaterial({ color: C.ground }));
-    plane.position.set(cx, cy, 0);
+    var h0 = this.data.ground || 0;  // the scenario's ground plane, else the reference grid at h = 0
+    plane.position.set(cx, cy, h0);
     this.scene.add(plane);
     var grid = new THREE.GridHelper(size, Math.round(size / step), C.gridMinor, C.gridMinor);
     grid.rotation.x = Math.PI / 2;  // GridHelper lies in x-z; the ground is x-y
-    grid.position.set(cx, cy, 0.02);
+    grid.position.set(cx, cy, h0 + 0.02);
     this.scene.add(grid);
     var major = new THREE.GridHelper(size, Math.round(size / (10 * step)), C.gridMajor, C.gridMajor);
     major.rotation.x = Math.PI / 2;
-    major.position.set(cx, cy, 0.04);
+    major.position.set(cx, cy, h0 + 0.04);
     this.scene.add(major);
     this.gridStep = step;
   };
 
   function shapeGeometry(o, grow) {
+    if (o.shape === 'mesh') {
+      // Its own triangles about the centre; its zone (triangles against the grown
+      // body, docs/MODEL.md) is drawn as the mesh itself, not grown.
+      var g = new THREE.BufferGeometry();
+      g.setAttribute('position', new THREE.BufferAttribute(new Float32Array(o.vertices), 3));
+      g.setIndex(o.triangles);
+      g = g.toNonIndexed();
+      g.computeVertexNormals();  // flat, as the PNG renderer
+      return g;
+    }
     var h = halfExtents(o, grow);
     if (o.shape === 'sphere') return new THREE.SphereBufferGeometry(h[0], 48, 24);
     if (o.shape === 'box') return new THREE.BoxBufferGeometry(2 * h[0], 2 * h[1], 2 * h[2]);

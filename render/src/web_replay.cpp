@@ -188,6 +188,7 @@ WebReplayData encode_web_replay(const std::filesystem::path& run_dir, const WebR
       oj["center"] = {paths[o][0], paths[o][1], paths[o][2]};
   }
   j["mesh"] = packed(mesh.positions);
+  if (sc.ground_height) j["ground"] = *sc.ground_height;  // h of the scenario's ground plane
   j["run"] = {{"scenario", sc.name},
               {"controller", std::string(sc.controller.type())},
               {"dt", sc.dt},

@@ -12,8 +12,7 @@ void read_mesh_obstacle(YamlMap& m, ObstacleSpec& o) {
   // Relative to the folder of the scenario file, so a scenario and its meshes move together.
   std::filesystem::path file(name);
   if (file.is_relative()) file = std::filesystem::path(m.file()).parent_path() / file;
-  file = file.lexically_normal();
-  if (file.is_relative()) file = std::filesystem::absolute(file).lexically_normal();
+  file = file.lexically_normal();  // as the user would write it (relative if the scenario's path is)
   auto v = m.numbers("position", 3);
   o.center = {v[0], v[1], v[2]};
   const double yaw = m.number("yaw", 0.0, Bound::between(-4 * kPi, 4 * kPi));

@@ -1,6 +1,8 @@
 // Writes the fully resolved scenario. Numbers use the shortest round-trip
 // form, so reading the file back gives the identical Scenario (and run).
 
+#include <filesystem>
+
 #include <yaml-cpp/yaml.h>
 
 #include "starling/common/number_format.hpp"
@@ -31,7 +33,8 @@ void emit_obstacle(YAML::Emitter& out, const ObstacleSpec& o) {
   out << YAML::Key << "shape" << YAML::Value << std::string(kShapeNames[static_cast<int>(o.shape)]);
   if (o.shape == ShapeType::mesh) {
     // The resolved (absolute) path: the copy in a run directory reads the same file.
-    out << YAML::Key << "file" << YAML::Value << YAML::DoubleQuoted << o.mesh->file;
+    out << YAML::Key << "file" << YAML::Value << YAML::DoubleQuoted
+        << std::filesystem::absolute(o.mesh->file).lexically_normal().string();
     emit_point(out, "position", o.center, false);
     out << YAML::Key << "yaw" << YAML::Value << format_double(o.mesh->yaw);
     out << YAML::Key << "scale" << YAML::Value << format_double(o.mesh->scale);

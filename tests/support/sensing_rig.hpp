@@ -3,6 +3,7 @@
 // obstacles: scan, perceive and read the estimates back, as a step does.
 
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "starling/sensing/perception.hpp"
@@ -12,8 +13,12 @@
 namespace starling::test {
 
 struct SensingRig {
-  SensingRig(const std::vector<ObstacleSpec>& obstacles, const SensorConfig& config)
-      : cfg(config), world(obstacles, 1, 0.5, 0.0, config.mesh_tolerance), sensor(config), perception(config) {}
+  SensingRig(const std::vector<ObstacleSpec>& obstacles, const SensorConfig& config,
+             std::optional<double> ground = std::nullopt)
+      : cfg(config),
+        world(obstacles, 1, 0.5, 0.0, config.mesh_tolerance, ground),
+        sensor(config),
+        perception(config, ground) {}
 
   /// Scans at time t (obstacles placed for t) from p at heading psi, feeds
   /// perception and returns its estimates at t.

@@ -2,6 +2,7 @@
 // tracker's association, confirmation, deletion and velocity.
 
 #include "starling/sensing/perception.hpp"
+#include "starling/sensing/wall_chain.hpp"
 
 #include <gtest/gtest.h>
 
@@ -193,10 +194,11 @@ TEST(Perception, CylindersApartBeyondTheGapAreTwoTracks) {
   EXPECT_EQ(rig.sense({0, 0, 0}, 0.0, 0.025, 1).size(), 2u);
 }
 
-TEST(Perception, ALongWallGivesItsNearestPointAndStaysStill) {
+TEST(Perception, ALongWallIsAChainOfSmallCirclesOnItsFace) {
   // A box wall 200 m long, 6 m to the side of a UAV flying along it: the hits
-  // are collinear, so no circle fits; the extent circle anchored at the
-  // nearest hit gives the wall's distance and does not move.
+  // are collinear, so no circle fits and the extent circle would be huge; the
+  // wall becomes a chain of small circles centred on its face (y = 6) that
+  // contain the hits: the nearest is between 6 m and two link radii nearer.
   ObstacleSpec wall;
   wall.shape = ShapeType::box;
   wall.center = {0, 7, 0};
@@ -207,11 +209,37 @@ TEST(Perception, ALongWallGivesItsNearestPointAndStaysStill) {
     const Vec3 p(-20 + 10 * t, 0, 20);
     const auto& est = rig.sense(p, 0.0, t, static_cast<std::uint64_t>(k));
     if (k < 1) continue;
-    ASSERT_EQ(est.size(), 1u) << "t = " << t;
-    EXPECT_NEAR(gap_to(est[0]), 6.0, 0.05) << "t = " << t;
-    EXPECT_NEAR(est[0].bearing, kPi / 2, 0.05) << "t = " << t;
-    EXPECT_EQ(est[0].velocity.norm(), 0.0) << "t = " << t;
+    ASSERT_GE(est.size(), 3u) << "t = " << t;
+    double nearest = 1e9;
+    for (const ObstacleEstimate& e : est) {
+      nearest = std::min(nearest, gap_to(e));
+      EXPECT_NEAR(e.center.y(), 6.0, 0.05) << "t = " << t;
+      EXPECT_LE(e.radius, 2.0 * kChainLinkRadius + 0.05) << "t = " << t;
+      EXPECT_EQ(e.velocity.norm(), 0.0) << "t = " << t;
+    }
+    EXPECT_LE(nearest, 6.0 + 0.05) << "t = " << t;
+    EXPECT_GE(nearest, 6.0 - 2.0 * kChainLinkRadius - 0.05) << "t = " << t;
   }
+}
+
+TEST(Perception, GroundReturnsAreGroundNotObstacles) {
+  // 5 m above the ground the fan's lower rings (down to -30 deg) hit it within
+  // range; the UAV knows the ground's height, so no estimate comes of them.
+  test::SensingRig rig({}, SensorConfig{}, 15.0);
+  const Vec3 p(0, 0, 20);
+  rig.sense(p, 0.0, 0.0, 0);
+  const auto& est = rig.sense(p, 0.0, 0.025, 1);
+  EXPECT_TRUE(est.empty());
+  int ground_returns = 0;
+  for (double r : rig.reading.ranges) ground_returns += std::isfinite(r);
+  EXPECT_GT(ground_returns, 0);  // the rays did hit it
+  // The same returns without the ground known would be an obstacle.
+  Perception blind(SensorConfig{});
+  blind.update(rig.sensor.fan(), rig.reading, rig.scratch);
+  blind.update(rig.sensor.fan(), rig.reading, rig.scratch);
+  std::vector<ObstacleEstimate> seen;
+  blind.estimates_at(0.025, p, seen);
+  EXPECT_FALSE(seen.empty());
 }
 
 TEST(Perception, AReportedTrackIsDroppedAfterKMissesInView) {
