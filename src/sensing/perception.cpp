@@ -7,6 +7,24 @@
 
 namespace starling {
 
+namespace {
+
+/// The reading's ranges, without its ground returns (copied into `out`) when
+/// there is ground: the UAV knows the ground's height (docs/MODEL.md,
+/// Sensing), so a return there is ground, not an obstacle.
+std::span<const double> without_ground(const RayFan& fan, const SensorReading& reading, std::optional<double> ground,
+                                       double tolerance, std::vector<double>& out) {
+  if (!ground) return reading.ranges;
+  const double cp = std::cos(reading.heading), sp = std::sin(reading.heading);
+  out.assign(reading.ranges.begin(), reading.ranges.end());
+  for (std::size_t r = 0; r < out.size(); ++r)
+    if (std::isfinite(out[r]) && (reading.origin + out[r] * fan.direction(r, cp, sp)).z() <= *ground + tolerance)
+      out[r] = kNoReturn;
+  return out;
+}
+
+}  // namespace
+
 Perception::Perception(const SensorConfig& config, std::optional<double> ground_height)
     : config_(config),
       ground_height_(ground_height),
@@ -27,18 +45,8 @@ void Perception::update(const RayFan& fan, const SensorReading& reading, Percept
   view.range = config_.range;
   view.half_fov = 0.5 * config_.fov_deg * kPi / 180.0;
   const std::size_t n = fan.size();
-  std::span<const double> ranges = reading.ranges;
+  const std::span<const double> ranges = without_ground(fan, reading, ground_height_, fit_tolerance_, s.ranges);
   const double cp = std::cos(reading.heading), sp = std::sin(reading.heading);
-  if (ground_height_) {
-    // The UAV knows the ground's height (docs/MODEL.md, Sensing): a return
-    // there is ground, not an obstacle, and takes no part in segmentation.
-    s.ranges.assign(reading.ranges.begin(), reading.ranges.end());
-    for (std::size_t r = 0; r < n; ++r)
-      if (std::isfinite(s.ranges[r]) &&
-          (reading.origin + s.ranges[r] * fan.direction(r, cp, sp)).z() <= *ground_height_ + fit_tolerance_)
-        s.ranges[r] = kNoReturn;
-    ranges = s.ranges;
-  }
   // Most readings of a swarm in open air return nothing: no segmentation then.
   if (std::none_of(ranges.begin(), ranges.end(), [](double r) { return std::isfinite(r); })) {
     if (tracker_.track_count() > 0) tracker_.update(view, {});

@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <optional>
 
+#include "world/collision_world_impl.hpp"
 #include "world/surface_mesh.hpp"
 
 static_assert(sizeof(btScalar) == sizeof(double),
@@ -17,23 +18,9 @@ static_assert(sizeof(btScalar) == sizeof(double),
 
 namespace starling {
 
+using namespace world_internal;
+
 namespace {
-
-// Collision filter groups. Physical obstacle shapes take part in no pair
-// tests (they are ray targets only); zones are tested against UAV bodies.
-// A mesh's zone is its own triangles tested against the UAV body grown by the
-// safety margin (kGroupUavMargin): the same set of positions as the mesh
-// inflated by the margin, computed exactly by sphere-triangle tests.
-constexpr int kGroupUav = 1 << 0;
-constexpr int kGroupObstacle = 1 << 1;
-constexpr int kGroupZone = 1 << 2;
-constexpr int kGroupUavMargin = 1 << 3;
-constexpr int kGroupMeshZone = 1 << 4;
-
-// User index encoding: UAVs are >= 0, obstacle objects -(index + 1).
-int obstacle_tag(int index) { return -(index + 1); }
-
-btVector3 to_bt(const Vec3& v) { return {v.x(), v.y(), v.z()}; }
 
 std::unique_ptr<btCollisionShape> make_shape(const ObstacleSpec& o, double inflate) {
   switch (o.shape) {
@@ -59,68 +46,6 @@ std::unique_ptr<btTriangleMesh> make_triangle_mesh(const MeshGeometry& g) {
 
 }  // namespace
 
-struct CollisionWorld::Impl {
-  btDefaultCollisionConfiguration config;
-  btCollisionDispatcher dispatcher{&config};
-  btDbvtBroadphase broadphase;
-  btCollisionWorld world{&dispatcher, &broadphase, &config};
-
-  std::vector<ObstacleSpec> specs;
-  std::vector<std::unique_ptr<btCollisionShape>> shapes;
-  // Ray targets when tessellated: one unit mesh per shape type, scaled per obstacle.
-  std::vector<SurfaceMesh> unit_meshes;  // index = ShapeType
-  std::vector<std::unique_ptr<btScaledBvhTriangleMeshShape>> scaled_meshes;
-  // Mesh obstacles: their own triangles and BVH, ray target and zone alike.
-  std::vector<std::unique_ptr<btTriangleMesh>> obj_triangles;
-  std::vector<std::unique_ptr<btBvhTriangleMeshShape>> obj_shapes;
-  std::vector<std::unique_ptr<btCollisionObject>> obstacle_objects;  // physical, index = obstacle
-  std::vector<std::unique_ptr<btCollisionObject>> zone_objects;      // inflated, index = obstacle
-  std::vector<btVector3> aabb_min, aabb_max;  // physical obstacles, refreshed by sync()
-  std::vector<Vec3> centers;                  // of the obstacles at the synced time
-  // Bullet's dynamic AABB tree over the obstacles alone: the sensor's
-  // candidate query then never walks through the (many) UAV proxies that
-  // share the world's broadphase. Leaf data = obstacle index.
-  btDbvt obstacle_tree;
-  std::vector<btDbvtNode*> obstacle_leaves;
-
-  /// Conservative culling test of the segment against the bounding circle
-  /// (cylinder, in the horizontal plane) or sphere; boxes rely on their AABB.
-  bool may_hit(std::size_t k, const Vec3& from, const Vec3& to) const {
-    const ObstacleSpec& o = specs[k];
-    if (o.shape == ShapeType::box || o.shape == ShapeType::mesh) return true;
-    const bool planar = o.shape == ShapeType::cylinder;
-    Vec3 d = to - from, c = centers[k] - from;
-    if (planar) d.z() = c.z() = 0.0;
-    const double len2 = d.squaredNorm();
-    const double s = len2 > 0.0 ? std::clamp(c.dot(d) / len2, 0.0, 1.0) : 0.0;
-    const double reach = o.radius + 1e-6 * (1.0 + o.radius);  // slack for the tessellation's rounding
-    return (c - s * d).squaredNorm() <= reach * reach;
-  }
-  template <class RayOf>
-  double nearest_fraction(std::span<const int> candidates, RayOf ray_of, int& struck) const;
-
-  btSphereShape uav_shape{0.5};
-  struct Pending {
-    btCollisionObject* object;
-    int group, mask;
-  };
-  std::vector<Pending> pending;  // created, not yet in the world (until the first sync)
-  std::vector<std::unique_ptr<btCollisionObject>> uav_objects;
-  // Only with mesh obstacles: per UAV, its body grown by the safety margin.
-  std::unique_ptr<btSphereShape> margin_shape;
-  std::vector<std::unique_ptr<btCollisionObject>> margin_objects;
-  std::optional<double> ground;  ///< m, height of the ground plane
-  std::unique_ptr<btStaticPlaneShape> ground_shape;
-  std::unique_ptr<btCollisionObject> ground_object;
-
-  ~Impl() {
-    if (ground_object) world.removeCollisionObject(ground_object.get());
-    for (auto& o : margin_objects) world.removeCollisionObject(o.get());
-    for (auto& o : uav_objects) world.removeCollisionObject(o.get());
-    for (auto& o : zone_objects) world.removeCollisionObject(o.get());
-    for (auto& o : obstacle_objects) world.removeCollisionObject(o.get());
-  }
-};
 
 CollisionWorld::CollisionWorld(const std::vector<ObstacleSpec>& obstacles, int uav_count, double body_radius,
                                double safety_margin, double ray_mesh_tolerance, std::optional<double> ground)
@@ -187,27 +112,8 @@ CollisionWorld::CollisionWorld(const std::vector<ObstacleSpec>& obstacles, int u
     w.pending.push_back({obj.get(), kGroupUav, kGroupUav | kGroupZone});
     w.uav_objects.push_back(std::move(obj));
   }
-  if (!w.obj_shapes.empty()) {
-    w.margin_shape = std::make_unique<btSphereShape>(body_radius + safety_margin);
-    for (int i = 0; i < uav_count; ++i) {
-      auto obj = std::make_unique<btCollisionObject>();
-      obj->setCollisionShape(w.margin_shape.get());
-      obj->setUserIndex(i);
-      obj->setCollisionFlags(btCollisionObject::CF_KINEMATIC_OBJECT);
-      w.pending.push_back({obj.get(), kGroupUavMargin, kGroupMeshZone});
-      w.margin_objects.push_back(std::move(obj));
-    }
-  }
-  if (ground) {
-    // The ground's zone is the plane itself: a UAV body touching it has crashed.
-    w.ground = ground;
-    w.ground_shape = std::make_unique<btStaticPlaneShape>(btVector3(0, 0, 1), *ground);
-    w.ground_object = std::make_unique<btCollisionObject>();
-    w.ground_object->setCollisionShape(w.ground_shape.get());
-    w.ground_object->setUserIndex(obstacle_tag(static_cast<int>(obstacles.size())));
-    w.ground_object->setCollisionFlags(btCollisionObject::CF_STATIC_OBJECT);
-    w.pending.push_back({w.ground_object.get(), kGroupZone, kGroupUav});
-  }
+  if (!w.obj_shapes.empty()) w.add_margin_spheres(uav_count, body_radius + safety_margin);
+  if (ground) w.add_ground(*ground, static_cast<int>(obstacles.size()));
 }
 
 CollisionWorld::~CollisionWorld() = default;
@@ -336,20 +242,6 @@ RayHit CollisionWorld::cast_ray(const Vec3& from, const Vec3& to, std::span<cons
 bool CollisionWorld::is_vertical_prism(int k) const {
   const ShapeType shape = impl_->specs[static_cast<std::size_t>(k)].shape;
   return shape == ShapeType::cylinder || shape == ShapeType::box;
-}
-
-std::optional<double> CollisionWorld::ground_height() const { return impl_->ground; }
-
-RayHit CollisionWorld::cast_ground(const Vec3& from, const Vec3& to) const {
-  RayHit hit;
-  if (!impl_->ground || to.z() >= from.z() || from.z() < *impl_->ground || to.z() > *impl_->ground) return hit;
-  const double fraction = (from.z() - *impl_->ground) / (from.z() - to.z());
-  hit.hit = true;
-  hit.point = from + fraction * (to - from);
-  hit.point.z() = *impl_->ground;
-  hit.distance = fraction * (to - from).norm();
-  hit.obstacle = kGroundHit;
-  return hit;
 }
 
 VerticalExtent CollisionWorld::vertical_extent(int k) const {
