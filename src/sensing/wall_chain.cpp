@@ -15,7 +15,13 @@ void sort_by_bearing(std::span<const Vec2> points, const Vec2& viewpoint, std::v
     const Vec2 d = p - viewpoint;
     return wrap_angle(std::atan2(d.y(), d.x()) - ref);
   };
-  std::stable_sort(sorted.begin(), sorted.end(), [&](const Vec2& a, const Vec2& b) { return bearing(a) < bearing(b); });
+  // std::sort, not stable_sort: no buffer to allocate in a step; ties (same
+  // bearing) broken by position, so the order is still deterministic.
+  std::sort(sorted.begin(), sorted.end(), [&](const Vec2& a, const Vec2& b) {
+    const double ba = bearing(a), bb = bearing(b);
+    if (ba != bb) return ba < bb;
+    return a.x() != b.x() ? a.x() < b.x() : a.y() < b.y();
+  });
 }
 
 namespace {
