@@ -74,6 +74,31 @@ TEST(Renderer, TopCameraSeesTheCylinderTopAtItsProjectedCentreAndGroundInTheCorn
   expect_near(dominant(im, im.width - 12, 3, 9), kGround, 0, "ground corner");
 }
 
+TEST(Renderer, TopCameraSeesAMeshRoofAndTheGround) {
+  // A 12 x 12 x 15 m box from an OBJ-like triangle list, its origin on the ground at h = 3.
+  ObjTriangles box;
+  for (int i = 0; i < 8; ++i) box.vertices.emplace_back(i & 1 ? 6.0 : -6.0, i & 2 ? 6.0 : -6.0, i & 4 ? 15.0 : 0.0);
+  const int faces[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
+  for (const auto& f : faces) {
+    box.triangles.push_back({f[0], f[1], f[2]});
+    box.triangles.push_back({f[0], f[2], f[3]});
+  }
+  SceneSnapshot scene = one_cylinder();
+  scene.obstacles.clear();
+  ObstacleView m;
+  m.shape = ShapeType::mesh;
+  m.center = {20.0, -5.0, 3.0};
+  m.mesh = make_mesh_geometry(box, "box.obj", 0.0, 1.0);
+  scene.obstacles.push_back(m);
+  scene.ground = 3.0;
+  Renderer renderer(small_config());
+  const CameraView view = frame_camera(CameraSpec::parse("top"), scene, 320, 180);
+  const Image im = renderer.render(scene, view);
+  const Vec3 c = view.project({20.0, -5.0, 18.0});
+  expect_near(pixel(im, c.x(), c.y()), lit(kObstacle, Vec3::UnitZ()), 2, "mesh roof");
+  expect_near(dominant(im, im.width - 12, 3, 9), kGround, 0, "ground corner");
+}
+
 TEST(Renderer, ImageIsNotMirrored) {
   // An obstacle east of the centre appears right of it in the top view (x right, y up).
   SceneSnapshot scene = one_cylinder();
