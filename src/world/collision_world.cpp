@@ -8,7 +8,9 @@
 #include <cassert>
 #include <cmath>
 #include <cstdint>
+#include <optional>
 
+#include "world/collision_world_impl.hpp"
 #include "world/surface_mesh.hpp"
 
 static_assert(sizeof(btScalar) == sizeof(double),
@@ -16,18 +18,9 @@ static_assert(sizeof(btScalar) == sizeof(double),
 
 namespace starling {
 
+using namespace world_internal;
+
 namespace {
-
-// Collision filter groups. Physical obstacle shapes take part in no pair
-// tests (they are ray targets only); zones are tested against UAV bodies.
-constexpr int kGroupUav = 1 << 0;
-constexpr int kGroupObstacle = 1 << 1;
-constexpr int kGroupZone = 1 << 2;
-
-// User index encoding: UAVs are >= 0, obstacle objects -(index + 1).
-int obstacle_tag(int index) { return -(index + 1); }
-
-btVector3 to_bt(const Vec3& v) { return {v.x(), v.y(), v.z()}; }
 
 std::unique_ptr<btCollisionShape> make_shape(const ObstacleSpec& o, double inflate) {
   switch (o.shape) {
@@ -38,66 +31,24 @@ std::unique_ptr<btCollisionShape> make_shape(const ObstacleSpec& o, double infla
       return std::make_unique<btSphereShape>(o.radius + inflate);
     case ShapeType::box:
       return std::make_unique<btBoxShape>(to_bt(0.5 * o.size + Vec3::Constant(inflate)));
+    case ShapeType::mesh:
+      break;  // its triangles (make_triangle_mesh), never inflated
   }
   return nullptr;
 }
 
+/// The obstacle-frame triangles of a mesh obstacle, exact (no tessellation).
+std::unique_ptr<btTriangleMesh> make_triangle_mesh(const MeshGeometry& g) {
+  auto m = std::make_unique<btTriangleMesh>();
+  for (int t = 0; t < g.triangle_count(); ++t) m->addTriangle(to_bt(g.vertex(t, 0)), to_bt(g.vertex(t, 1)), to_bt(g.vertex(t, 2)));
+  return m;
+}
+
 }  // namespace
 
-struct CollisionWorld::Impl {
-  btDefaultCollisionConfiguration config;
-  btCollisionDispatcher dispatcher{&config};
-  btDbvtBroadphase broadphase;
-  btCollisionWorld world{&dispatcher, &broadphase, &config};
-
-  std::vector<ObstacleSpec> specs;
-  std::vector<std::unique_ptr<btCollisionShape>> shapes;
-  // Ray targets when tessellated: one unit mesh per shape type, scaled per obstacle.
-  std::vector<SurfaceMesh> unit_meshes;  // index = ShapeType
-  std::vector<std::unique_ptr<btScaledBvhTriangleMeshShape>> scaled_meshes;
-  std::vector<std::unique_ptr<btCollisionObject>> obstacle_objects;  // physical, index = obstacle
-  std::vector<std::unique_ptr<btCollisionObject>> zone_objects;      // inflated, index = obstacle
-  std::vector<btVector3> aabb_min, aabb_max;  // physical obstacles, refreshed by sync()
-  std::vector<Vec3> centers;                  // of the obstacles at the synced time
-  // Bullet's dynamic AABB tree over the obstacles alone: the sensor's
-  // candidate query then never walks through the (many) UAV proxies that
-  // share the world's broadphase. Leaf data = obstacle index.
-  btDbvt obstacle_tree;
-  std::vector<btDbvtNode*> obstacle_leaves;
-
-  /// Conservative culling test of the segment against the bounding circle
-  /// (cylinder, in the horizontal plane) or sphere; boxes rely on their AABB.
-  bool may_hit(std::size_t k, const Vec3& from, const Vec3& to) const {
-    const ObstacleSpec& o = specs[k];
-    if (o.shape == ShapeType::box) return true;
-    const bool planar = o.shape == ShapeType::cylinder;
-    Vec3 d = to - from, c = centers[k] - from;
-    if (planar) d.z() = c.z() = 0.0;
-    const double len2 = d.squaredNorm();
-    const double s = len2 > 0.0 ? std::clamp(c.dot(d) / len2, 0.0, 1.0) : 0.0;
-    const double reach = o.radius + 1e-6 * (1.0 + o.radius);  // slack for the tessellation's rounding
-    return (c - s * d).squaredNorm() <= reach * reach;
-  }
-  template <class RayOf>
-  double nearest_fraction(std::span<const int> candidates, RayOf ray_of, int& struck) const;
-
-  btSphereShape uav_shape{0.5};
-  struct Pending {
-    btCollisionObject* object;
-    int group, mask;
-  };
-  std::vector<Pending> pending;  // created, not yet in the world (until the first sync)
-  std::vector<std::unique_ptr<btCollisionObject>> uav_objects;
-
-  ~Impl() {
-    for (auto& o : uav_objects) world.removeCollisionObject(o.get());
-    for (auto& o : zone_objects) world.removeCollisionObject(o.get());
-    for (auto& o : obstacle_objects) world.removeCollisionObject(o.get());
-  }
-};
 
 CollisionWorld::CollisionWorld(const std::vector<ObstacleSpec>& obstacles, int uav_count, double body_radius,
-                               double safety_margin, double ray_mesh_tolerance)
+                               double safety_margin, double ray_mesh_tolerance, std::optional<double> ground)
     : impl_(std::make_unique<Impl>()) {
   Impl& w = *impl_;
   // Objects enter the world in the first sync(), already at their places.
@@ -112,6 +63,7 @@ CollisionWorld::CollisionWorld(const std::vector<ObstacleSpec>& obstacles, int u
     // so every scaled copy keeps its chord error within the tolerance.
     double largest[3] = {0.0, 0.0, 0.0};
     for (const ObstacleSpec& o : obstacles) {
+      if (o.shape == ShapeType::mesh) continue;
       auto& r = largest[static_cast<std::size_t>(o.shape)];
       r = std::max(r, o.radius);
     }
@@ -132,6 +84,13 @@ CollisionWorld::CollisionWorld(const std::vector<ObstacleSpec>& obstacles, int u
       w.pending.push_back({obj.get(), group, mask});
       into.push_back(std::move(obj));
     };
+    if (obstacles[i].shape == ShapeType::mesh) {
+      w.obj_triangles.push_back(make_triangle_mesh(*obstacles[i].mesh));
+      w.obj_shapes.push_back(std::make_unique<btBvhTriangleMeshShape>(w.obj_triangles.back().get(), true));
+      add(w.obj_shapes.back().get(), kGroupObstacle, 0, w.obstacle_objects);
+      add(w.obj_shapes.back().get(), kGroupMeshZone, kGroupUavMargin, w.zone_objects);
+      continue;
+    }
     // Ray target: the tessellated surface, or the exact convex shape (tolerance 0).
     if (ray_mesh_tolerance > 0.0) {
       const SurfaceMesh& unit = w.unit_meshes[static_cast<std::size_t>(obstacles[i].shape)];
@@ -153,6 +112,8 @@ CollisionWorld::CollisionWorld(const std::vector<ObstacleSpec>& obstacles, int u
     w.pending.push_back({obj.get(), kGroupUav, kGroupUav | kGroupZone});
     w.uav_objects.push_back(std::move(obj));
   }
+  if (!w.obj_shapes.empty()) w.add_margin_spheres(uav_count, body_radius + safety_margin);
+  if (ground) w.add_ground(*ground, static_cast<int>(obstacles.size()));
 }
 
 CollisionWorld::~CollisionWorld() = default;
@@ -182,6 +143,7 @@ void CollisionWorld::sync(double t, std::span<const Vec3> uav_positions) {
   for (std::size_t i = 0; i < uav_positions.size(); ++i) {
     tr.setOrigin(to_bt(uav_positions[i]));
     w.uav_objects[i]->setWorldTransform(tr);
+    if (!w.margin_objects.empty()) w.margin_objects[i]->setWorldTransform(tr);
   }
   for (const Impl::Pending& p : w.pending) w.world.addCollisionObject(p.object, p.group, p.mask);
   w.pending.clear();
@@ -206,6 +168,10 @@ void CollisionWorld::obstacles_near(const Vec3& p, double radius, std::vector<in
 HorizontalBound CollisionWorld::horizontal_bound(int k) const {
   const auto i = static_cast<std::size_t>(k);
   const ObstacleSpec& o = impl_->specs[i];
+  if (o.shape == ShapeType::mesh) {  // the circle about the footprint's bounding box
+    const Vec3 mid = 0.5 * (o.mesh->lo + o.mesh->hi), half = 0.5 * (o.mesh->hi - o.mesh->lo);
+    return {horizontal(impl_->centers[i] + mid), std::hypot(half.x(), half.y())};
+  }
   const double r = o.shape == ShapeType::box ? std::hypot(0.5 * o.size.x(), 0.5 * o.size.y()) : o.radius;
   return {horizontal(impl_->centers[i]), r};
 }
@@ -248,8 +214,9 @@ double CollisionWorld::Impl::nearest_fraction(std::span<const int> candidates, R
     btCollisionWorld::ClosestRayResultCallback cb(a, b);
     // Only outward faces count, so a ray starting inside an obstacle sees
     // nothing, as with the exact convex shapes. Otherwise it hits the far
-    // wall from within and the circle fit of those hits is garbage.
-    cb.m_flags |= btTriangleRaycastCallback::kF_FilterBackfaces;
+    // wall from within and the circle fit of those hits is garbage. Not for
+    // OBJ meshes: their winding is the file's, and a lone wall has two sides.
+    if (w.specs[k].shape != ShapeType::mesh) cb.m_flags |= btTriangleRaycastCallback::kF_FilterBackfaces;
     btCollisionWorld::rayTestSingle(from_tr, to_tr, const_cast<btCollisionObject*>(obj), obj->getCollisionShape(),
                                     obj->getWorldTransform(), cb);
     if (cb.hasHit() && cb.m_closestHitFraction < best_fraction) {
@@ -273,7 +240,8 @@ RayHit CollisionWorld::cast_ray(const Vec3& from, const Vec3& to, std::span<cons
 }
 
 bool CollisionWorld::is_vertical_prism(int k) const {
-  return impl_->specs[static_cast<std::size_t>(k)].shape != ShapeType::sphere;
+  const ShapeType shape = impl_->specs[static_cast<std::size_t>(k)].shape;
+  return shape == ShapeType::cylinder || shape == ShapeType::box;
 }
 
 VerticalExtent CollisionWorld::vertical_extent(int k) const {
