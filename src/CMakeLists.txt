@@ -14,7 +14,7 @@ target_include_directories(starling_core PUBLIC ${PROJECT_SOURCE_DIR}/include
                                           PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(starling_core
   PUBLIC Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json TBB::tbb starling_flags
-  PRIVATE PkgConfig::BULLET PkgConfig::MUPARSER)
+  PRIVATE PkgConfig::BULLET PkgConfig::MUPARSER PkgConfig::XXHASH)
 target_compile_definitions(starling_core PUBLIC STARLING_VERSION="${PROJECT_VERSION}")
 
 if(STARLING_MPI)

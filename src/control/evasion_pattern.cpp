@@ -62,20 +62,6 @@ int rotation_direction(RotationPolicy policy, double delta) {
   return 1;
 }
 
-int RotationLatch::resolve(int track_id, int fresh) {
-  auto it = std::lower_bound(current_.begin(), current_.end(), track_id,
-                             [](const std::pair<int, int>& e, int id) { return e.first < id; });
-  const int c_r = it != current_.end() && it->first == track_id ? it->second : fresh;
-  // Obstacles arrive sorted by track id, so appending keeps next_ sorted.
-  next_.emplace_back(track_id, c_r);
-  return c_r;
-}
-
-void RotationLatch::commit() {
-  current_.swap(next_);
-  next_.clear();
-}
-
 Vec3 evasion_force(const StarlingParams& p, double theta, const Vec2& own_velocity, const Vec2& relative_velocity) {
   const Vec3 e = heading_unit(theta);
   Vec3 f = Vec3::Zero();

@@ -14,7 +14,7 @@ void ExternalController::set_commands(std::span<const Vec3> u) {
   std::copy(u.begin(), u.end(), commands_.begin());
 }
 
-Decision ExternalController::decide(const DecisionInput& in) {
+Decision ExternalController::decide(const DecisionInput& in, ControllerMemory&) const {
   Decision d;
   d.u = commands_[static_cast<std::size_t>(in.self.id)];
   d.mode = Mode::collective;

@@ -6,7 +6,7 @@ std::unique_ptr<Controller> LeaderTrackingParams::make(const ControllerContext&)
   return std::make_unique<LeaderTrackingController>(*this);
 }
 
-Decision LeaderTrackingController::decide(const DecisionInput& in) {
+Decision LeaderTrackingController::decide(const DecisionInput& in, ControllerMemory&) const {  // stateless
   Decision d;
   d.u = -p_.c6 * (in.self.q - in.leader.q) - p_.c7 * (in.self.p - in.leader.p);
   d.mode = Mode::collective;

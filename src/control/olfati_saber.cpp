@@ -28,9 +28,9 @@ std::unique_ptr<Controller> OlfatiSaberParams::make(const ControllerContext&) co
   return std::make_unique<OlfatiSaberController>(*this);
 }
 
-Decision OlfatiSaberController::decide(const DecisionInput& in) {
+Decision OlfatiSaberController::decide(const DecisionInput& in, ControllerMemory&) const {  // stateless
   OlfatiSaberTerms terms;
-  return static_cast<const OlfatiSaberController&>(*this).decide(in, terms);
+  return decide(in, terms);
 }
 
 Decision OlfatiSaberController::decide(const DecisionInput& in, OlfatiSaberTerms& t) const {

@@ -9,22 +9,17 @@
 namespace starling {
 
 StarlingController::StarlingController(const StarlingParams& p, const ControllerContext& context)
-    : p_(p), prediction_(PredictionSettings::from(p, context.sensor_range)),
-      latch_(static_cast<std::size_t>(std::max(context.uav_count, 0))) {
-  for (RotationLatch& l : latch_) l.reserve(4);  // obstacles steered around at once: rarely more than one
-}
+    : p_(p), prediction_(PredictionSettings::from(p, context.sensor_range)) {}
 
-Decision StarlingController::decide(const DecisionInput& in) {
+Decision StarlingController::decide(const DecisionInput& in, ControllerMemory& memory) const {
   StarlingTerms terms;
-  return decide(in, terms);
+  return decide(in, memory, terms);
 }
 
-Decision StarlingController::decide(const DecisionInput& in, StarlingTerms& t) {
+Decision StarlingController::decide(const DecisionInput& in, ControllerMemory& memory, StarlingTerms& t) const {
   const SelfState& self = in.self;
-  // Evasion pattern (16)-(17), (5)-(8), (22). A UAV id outside the table
-  // (a controller used beyond its context) simply does not latch.
-  const std::size_t slot = static_cast<std::size_t>(self.id);
-  RotationLatch* latch = p_.c_r_latch && self.id >= 0 && slot < latch_.size() ? &latch_[slot] : nullptr;
+  // Evasion pattern (16)-(17), (5)-(8), (22).
+  RotationLatch* latch = p_.c_r_latch ? &memory.rotation : nullptr;
   t.evasion = evasion_pattern(p_, prediction_, self, in.obstacles, latch);
   t.gamma = t.evasion.gamma ? 1 : 0;
   t.f_obs = t.evasion.force;

@@ -48,24 +48,30 @@ Vec3 LeaderVelocity::at(double t) const {
   return v;
 }
 
-VirtualLeader::VirtualLeader(const LeaderConfig& config) : config_(config), velocity_(config.velocity) {
-  ref_.q = config.start;
-  ref_.p = velocity_.at(0.0);
+VirtualLeader::VirtualLeader(const LeaderConfig& config) : config_(config), velocity_(config.velocity) {}
+
+LeaderState VirtualLeader::initial() const {
+  LeaderState s;
+  s.ref.q = config_.start;
+  s.ref.p = velocity_.at(0.0);
   if (config_.stop_at) {
     for (int k = 0; k < 3; ++k)
-      if (ref_.q[k] == (*config_.stop_at)[k]) {
-        stopped_[k] = true;
-        ref_.p[k] = 0.0;
+      if (s.ref.q[k] == (*config_.stop_at)[k]) {
+        s.stopped[k] = true;
+        s.ref.p[k] = 0.0;
       }
   }
+  return s;
 }
 
-void VirtualLeader::advance(double t, double dt) {
+void VirtualLeader::advance(LeaderState& state, double t, double dt) const {
+  LeaderReference& ref = state.ref;
+  std::array<bool, 3>& stopped = state.stopped;
   const Vec3 v0 = velocity_.at(t), vm = velocity_.at(t + 0.5 * dt), v1 = velocity_.at(t + dt);
   for (int k = 0; k < 3; ++k) {
-    if (stopped_[k]) continue;
+    if (stopped[k]) continue;
     const bool constant = !config_.velocity[k].is_expression;
-    const double before = ref_.q[k];
+    const double before = ref.q[k];
     // Constant components are evaluated in closed form so no rounding accumulates.
     double after = constant ? config_.start[k] + v0[k] * (t + dt)
                             : before + dt / 6.0 * (v0[k] + 4.0 * vm[k] + v1[k]);
@@ -73,11 +79,11 @@ void VirtualLeader::advance(double t, double dt) {
       const double s = (*config_.stop_at)[k];
       if ((before - s) * (after - s) <= 0.0 && after != before) {  // reached or crossed this step
         after = s;
-        stopped_[k] = true;
+        stopped[k] = true;
       }
     }
-    ref_.q[k] = after;
-    ref_.p[k] = stopped_[k] ? 0.0 : v1[k];
+    ref.q[k] = after;
+    ref.p[k] = stopped[k] ? 0.0 : v1[k];
   }
 }
 

@@ -7,7 +7,7 @@
 
 namespace starling {
 
-Radio::Radio(const RadioConfig& config, double dt, std::uint64_t seed, std::size_t uav_count)
+Radio::Radio(const RadioConfig& config, double dt, std::uint64_t seed)
     : dt_(dt), loss_(config.loss), rate_(config.rate_hz), timeout_(config.timeout), seed_(seed) {
   delay_steps_ = static_cast<int>(std::llround(config.delay / dt));
   const bool every_step = rate_ == 0.0 || rate_ * dt >= 1.0;
@@ -15,7 +15,6 @@ Radio::Radio(const RadioConfig& config, double dt, std::uint64_t seed, std::size
   const std::int64_t period = every_step ? 1 : static_cast<std::int64_t>(std::ceil(1.0 / (rate_ * dt) - 1e-9));
   auto_keep_ = delay_steps_ + period;
   ideal_ = loss_ == 0.0 && delay_steps_ == 0 && every_step && timeout_ < dt;
-  if (!ideal_) held_.resize(uav_count);
 }
 
 bool Radio::sends_at(std::int64_t k) const {
@@ -24,9 +23,8 @@ bool Radio::sends_at(std::int64_t k) const {
   return std::floor(static_cast<double>(k) * r + 1e-9) > std::floor(static_cast<double>(k - 1) * r + 1e-9);
 }
 
-void Radio::receive(int uav, std::int64_t sent_step, std::span<const int> heard, std::span<const NeighbourBroadcast> sent,
-                    RadioTotals& totals) {
-  std::vector<Held>& held = held_[static_cast<std::size_t>(uav)];
+void Radio::receive(RadioMemory& held, int uav, std::int64_t sent_step, std::span<const int> heard,
+                    std::span<const NeighbourBroadcast> sent, RadioTotals& totals) const {
   // One key per (receiver, send step); the sender id indexes the draw.
   const CounterRng rng(seed_, rng_stream::kRadioLoss, static_cast<std::uint64_t>(uav), static_cast<std::uint64_t>(sent_step));
   auto it = held.begin();
@@ -37,26 +35,25 @@ void Radio::receive(int uav, std::int64_t sent_step, std::span<const int> heard,
       continue;
     }
     ++totals.received;
-    it = std::lower_bound(it, held.end(), j, [](const Held& h, int id) { return h.state.id < id; });
-    const Held fresh{sent[static_cast<std::size_t>(j)], sent_step};
+    it = std::lower_bound(it, held.end(), j, [](const RadioHeld& h, int id) { return h.state.id < id; });
+    const RadioHeld fresh{sent[static_cast<std::size_t>(j)], sent_step};
     if (it != held.end() && it->state.id == j) *it = fresh;
     else it = held.insert(it, fresh);
     ++it;
   }
 }
 
-void Radio::forget(int uav, std::int64_t step) {
-  std::vector<Held>& held = held_[static_cast<std::size_t>(uav)];
-  std::erase_if(held, [&](const Held& h) {
+void Radio::forget(RadioMemory& held, std::int64_t step) const {
+  std::erase_if(held, [&](const RadioHeld& h) {
     const std::int64_t age = step - h.sent;
     if (timeout_ == 0.0) return age >= auto_keep_;
     return static_cast<double>(age) * dt_ > timeout_ + 1e-9;
   });
 }
 
-void Radio::inbox(int uav, std::int64_t step, std::vector<NeighbourBroadcast>& out) const {
+void Radio::inbox(const RadioMemory& held, std::int64_t step, std::vector<NeighbourBroadcast>& out) const {
   out.clear();
-  for (const Held& h : held_[static_cast<std::size_t>(uav)]) {
+  for (const RadioHeld& h : held) {
     NeighbourBroadcast b = h.state;
     b.q += h.state.p * (static_cast<double>(step - h.sent) * dt_);  // dead reckoning to now
     out.push_back(b);

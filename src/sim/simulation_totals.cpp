@@ -7,19 +7,19 @@ namespace starling {
 
 PerceptionTotals Simulation::perception_totals() const {
   PerceptionTotals total;
-  for (std::size_t i = 0; i < uavs_.size(); ++i) {
-    total.readings += sensed_[i].readings;
-    total.returns += sensed_[i].returns;
-    total.dropped_returns += sensed_[i].dropped_returns;
-    total.tracks_confirmed += perception_[i].counts().confirmed;
-    total.tracks_dropped += perception_[i].counts().dropped;
+  for (std::size_t i = 0; i < state_.uavs.size(); ++i) {
+    total.readings += state_.sensed[i].readings;
+    total.returns += state_.sensed[i].returns;
+    total.dropped_returns += state_.sensed[i].dropped_returns;
+    total.tracks_confirmed += state_.perception[i].counts().confirmed;
+    total.tracks_dropped += state_.perception[i].counts().dropped;
   }
   return total;
 }
 
 RadioTotals Simulation::radio_totals() const {
   RadioTotals total;
-  for (const RadioTotals& c : radio_counts_) {
+  for (const RadioTotals& c : state_.radio_counts) {
     total.broadcasts += c.broadcasts;
     total.in_range += c.in_range;
     total.received += c.received;

@@ -11,6 +11,7 @@
 #include <string_view>
 
 #include "starling/common/math.hpp"
+#include "starling/control/rotation_latch.hpp"
 #include "starling/sensing/obstacle_estimate.hpp"
 
 namespace starling {
@@ -56,13 +57,26 @@ struct Decision {
   Mode mode = Mode::collective;
 };
 
+/// What a controller remembers of one UAV from one decision to the next. One
+/// slot per UAV lives in the simulation's State (snapshot, restore, hash), so
+/// a controller is a function of its parameters, its input and this slot.
+/// A controller needing new memory adds a field here (and to the State hash).
+struct ControllerMemory {
+  RotationLatch rotation;  ///< the starling controller's latched c_r per obstacle
+};
+
 class Controller {
  public:
   virtual ~Controller() = default;
-  /// Decides for UAV `in.self.id`. May update only that UAV's own memory
-  /// (e.g. a latched turn direction), so UAVs can be decided in any order or
-  /// in parallel with identical results.
-  virtual Decision decide(const DecisionInput& in) = 0;
+  /// Decides for UAV `in.self.id`, reading and updating only that UAV's
+  /// `memory`, so UAVs can be decided in any order or in parallel with
+  /// identical results.
+  virtual Decision decide(const DecisionInput& in, ControllerMemory& memory) const = 0;
+  /// One decision from a fresh memory (tests and tools).
+  Decision decide(const DecisionInput& in) const {
+    ControllerMemory fresh;
+    return decide(in, fresh);
+  }
 };
 
 }  // namespace starling

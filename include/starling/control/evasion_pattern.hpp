@@ -7,10 +7,9 @@
 // (A13), so only horizontal quantities enter.
 
 #include <span>
-#include <utility>
-#include <vector>
 
 #include "starling/control/controller.hpp"
+#include "starling/control/rotation_latch.hpp"
 #include "starling/control/starling_params.hpp"
 
 namespace starling {
@@ -56,22 +55,6 @@ ConeTest test_collision_cone(const PredictionSettings& s, const Vec2& position, 
 /// c_r of eq. (5) in our CCW frame: +1 = counter-clockwise (turn left), -1 = clockwise.
 /// nearest: +1 if delta >= 0 (heading left of the centre line: the left tangent is nearer).
 int rotation_direction(RotationPolicy policy, double delta);
-
-/// Per-UAV memory of c_r per obstacle track (A9). Entries live while their
-/// obstacle stays predicted; capacity is kept, so steady use does not allocate.
-class RotationLatch {
- public:
-  /// The latched c_r of `track_id` if it was predicted at the previous
-  /// decision, else `fresh`; either way it is kept for the next decision.
-  int resolve(int track_id, int fresh);
-  /// Ends a decision: obstacles not resolved in it are forgotten.
-  void commit();
-  void clear() { current_.clear(), next_.clear(); }
-  void reserve(std::size_t obstacles) { current_.reserve(obstacles), next_.reserve(obstacles); }
-
- private:
-  std::vector<std::pair<int, int>> current_, next_;  // (track id, c_r), sorted by track id
-};
 
 /// Obstacle term f_obs of eq. (22) for target heading theta (rad), before gamma:
 ///   unit:     c5 e(theta)

@@ -26,7 +26,8 @@ class ExternalController final : public Controller {
   /// m/s^2, one command per UAV in id order; held until set again.
   void set_commands(std::span<const Vec3> u);
   std::span<const Vec3> commands() const { return commands_; }
-  Decision decide(const DecisionInput& in) override;
+  using Controller::decide;
+  Decision decide(const DecisionInput& in, ControllerMemory& memory) const override;
 
  private:
   std::vector<Vec3> commands_;

@@ -23,7 +23,8 @@ struct LeaderTrackingParams final : ControllerParams {
 class LeaderTrackingController final : public Controller {
  public:
   explicit LeaderTrackingController(const LeaderTrackingParams& p) : p_(p) {}
-  Decision decide(const DecisionInput& in) override;
+  using Controller::decide;
+  Decision decide(const DecisionInput& in, ControllerMemory& memory) const override;
 
  private:
   LeaderTrackingParams p_;

@@ -59,7 +59,8 @@ struct OlfatiSaberTerms {
 class OlfatiSaberController final : public Controller {
  public:
   explicit OlfatiSaberController(const OlfatiSaberParams& p) : p_(p), action_(p.action_params()) {}
-  Decision decide(const DecisionInput& in) override;
+  using Controller::decide;
+  Decision decide(const DecisionInput& in, ControllerMemory& memory) const override;
   Decision decide(const DecisionInput& in, OlfatiSaberTerms& terms) const;
 
  private:

@@ -6,11 +6,8 @@
 // with the pattern conversions of the paper's §3.4 / Fig. 9. The recorded
 // mode is evasion if gamma = 1, else following if beta = 0, else collective.
 //
-// Memory: one RotationLatch per UAV (c_r per obstacle, A9), indexed by the
-// deciding UAV's id; decide() for UAV i touches only slot i, so UAVs can be
-// decided in parallel and in any order.
-
-#include <vector>
+// Memory: the deciding UAV's RotationLatch (c_r per obstacle, A9), in its
+// ControllerMemory slot; the controller itself holds only parameters.
 
 #include "starling/control/evasion_pattern.hpp"
 #include "starling/control/starling_params.hpp"
@@ -34,14 +31,19 @@ struct StarlingTerms {
 class StarlingController final : public Controller {
  public:
   StarlingController(const StarlingParams& p, const ControllerContext& context);
-  Decision decide(const DecisionInput& in) override;
+  using Controller::decide;
+  Decision decide(const DecisionInput& in, ControllerMemory& memory) const override;
   /// decide() with every term returned (no side effects beyond decide()'s).
-  Decision decide(const DecisionInput& in, StarlingTerms& terms);
+  Decision decide(const DecisionInput& in, ControllerMemory& memory, StarlingTerms& terms) const;
+  /// One decision from a fresh memory, with every term.
+  Decision decide(const DecisionInput& in, StarlingTerms& terms) const {
+    ControllerMemory fresh;
+    return decide(in, fresh, terms);
+  }
 
  private:
   StarlingParams p_;
   PredictionSettings prediction_;
-  std::vector<RotationLatch> latch_;  // per UAV id
 };
 
 }  // namespace starling

@@ -30,18 +30,25 @@ class LeaderVelocity {
 
 /// Leader state advanced step by step (an integrator of p_L, exact for
 /// constant components and Simpson's rule per step for expressions).
+/// What changes of the leader in a run (part of the simulation's State).
+struct LeaderState {
+  LeaderReference ref;
+  std::array<bool, 3> stopped{false, false, false};  ///< per coordinate: reached stop_at
+};
+
+/// The leader's fixed description (part of the Model): advance() moves a LeaderState.
 class VirtualLeader {
  public:
   explicit VirtualLeader(const LeaderConfig& config);
-  const LeaderReference& reference() const { return ref_; }
-  /// Moves from t to t + dt.
-  void advance(double t, double dt);
+  /// The state at t = 0.
+  LeaderState initial() const;
+  /// Moves `state` from time t to t + dt. Evaluates the velocity expressions
+  /// (muParser keeps its variable inside), so calls must not run concurrently.
+  void advance(LeaderState& state, double t, double dt) const;
 
  private:
   LeaderConfig config_;
   LeaderVelocity velocity_;
-  LeaderReference ref_;
-  std::array<bool, 3> stopped_{false, false, false};
 };
 
 }  // namespace starling

@@ -52,6 +52,15 @@ class Perception {
   void estimates_at(double t, const Vec3& position, std::vector<ObstacleEstimate>& out) const;
 
   const TrackerCounts& counts() const { return tracker_.counts(); }
+  /// Calls v(name, field) for what changes between updates (the simulation's
+  /// State hash); the configuration is left out.
+  template <class V>
+  void visit_state(V&& v) const {
+    tracker_.visit_state(v);
+    v("oracle", oracle_);
+    v("truth_time", truth_time_);
+    v("truth", truth_);
+  }
   /// Room for this many estimates and tracks, so updates do not allocate.
   void reserve(std::size_t obstacles) {
     truth_.reserve(obstacles);

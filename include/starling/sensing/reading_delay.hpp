@@ -20,6 +20,13 @@ class ReadingDelay {
   /// The oldest reading if it has arrived by time t, else nullptr.
   const SensorReading* arrived(double t) const;
   void pop();
+  /// Calls v(name, reading) for the readings in flight, oldest first (the
+  /// simulation's State hash): where the ring starts is left out.
+  template <class V>
+  void visit_state(V&& v) const {
+    v("in_flight", size_);
+    for (std::size_t k = 0; k < size_; ++k) v("reading", slots_[(head_ + k) % slots_.size()]);
+  }
 
  private:
   double latency_ = 0.0;

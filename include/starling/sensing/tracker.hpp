@@ -65,6 +65,21 @@ class Tracker {
 
   const TrackerCounts& counts() const { return counts_; }
   std::size_t track_count() const { return tracks_.size(); }
+  /// Calls v(name, field) for what changes between updates (the simulation's
+  /// State hash); parameters and the scratch of one update are left out.
+  template <class V>
+  void visit_state(V&& v) const {
+    v("next_id", next_id_);
+    v("confirmed", counts_.confirmed);
+    v("dropped", counts_.dropped);
+    v("tracks", tracks_.size());
+    for (const Track& t : tracks_) {
+      v("id", t.id), v("time", t.time), v("x", t.x), v("P", t.P), v("filtered", t.filtered);
+      v("shape_from_fit", t.shape_from_fit), v("center", t.center), v("radius", t.radius);
+      v("fitted_radius", t.fitted_radius), v("fits", t.fits), v("hits", t.hits), v("history", t.history);
+      v("readings", t.readings), v("misses", t.misses), v("confirmed", t.confirmed), v("last_seen", t.last_seen);
+    }
+  }
   /// Room for this many tracks (and their association scratch).
   void reserve(std::size_t tracks) {
     tracks_.reserve(tracks);

@@ -4,7 +4,9 @@
 // delivered `delay` later. A receiver keeps the latest state it received from
 // each neighbour, uses it extrapolated by its velocity to now, and forgets it
 // after `timeout`. The ideal radio (every step, no loss, no delay) does not
-// use this memory: Simulation reads the shared broadcast table directly.
+// use this memory: the step reads the shared broadcast table directly.
+// Radio holds only parameters (part of the Model); the rounds and the
+// receivers' memories are part of the State.
 
 #include <cstdint>
 #include <span>
@@ -23,9 +25,28 @@ struct RadioTotals {
   std::int64_t lost = 0;        ///< of those, lost to `loss`
 };
 
+/// One broadcast round: one broadcast per UAV, and per receiver the ids it
+/// heard (ascending). Receivers index the shared table instead of holding
+/// copies: in a dense 10,000-UAV flock the copies took ~800 MB. With a delay
+/// the rounds of the last delay_steps steps are kept (a ring).
+struct RadioRound {
+  std::int64_t step = -1;
+  bool sent = false;
+  std::vector<NeighbourBroadcast> broadcasts;
+  std::vector<std::vector<int>> heard;
+};
+
+/// A state a receiver holds (the imperfect radio only).
+struct RadioHeld {
+  NeighbourBroadcast state;
+  std::int64_t sent = 0;  ///< step it was sent at
+};
+/// One receiver's memory: ascending sender id.
+using RadioMemory = std::vector<RadioHeld>;
+
 class Radio {
  public:
-  Radio(const RadioConfig& config, double dt, std::uint64_t seed, std::size_t uav_count);
+  Radio(const RadioConfig& config, double dt, std::uint64_t seed);
 
   /// True when receivers use exactly this step's broadcasts (Simulation's no-copy path).
   bool ideal() const { return ideal_; }
@@ -33,20 +54,16 @@ class Radio {
   /// Whether UAVs broadcast at this step: whenever floor(t * rate) advances; the first step always.
   bool sends_at(std::int64_t step) const;
 
-  /// Receiver `uav` takes the broadcasts sent at `sent_step` by the senders it
-  /// was in range of (ascending ids), each lost with probability `loss`.
-  void receive(int uav, std::int64_t sent_step, std::span<const int> heard,
-               std::span<const NeighbourBroadcast> sent, RadioTotals& totals);
-  /// Forgets the states receiver `uav` holds that are too old at `step`.
-  void forget(int uav, std::int64_t step);
-  /// The held states of receiver `uav`, extrapolated to `step`, ascending ids.
-  void inbox(int uav, std::int64_t step, std::vector<NeighbourBroadcast>& out) const;
+  /// Receiver `uav` (memory `held`) takes the broadcasts sent at `sent_step`
+  /// by the senders it was in range of (ascending ids), each lost with probability `loss`.
+  void receive(RadioMemory& held, int uav, std::int64_t sent_step, std::span<const int> heard,
+               std::span<const NeighbourBroadcast> sent, RadioTotals& totals) const;
+  /// Forgets the states a receiver holds that are too old at `step`.
+  void forget(RadioMemory& held, std::int64_t step) const;
+  /// The held states of a receiver, extrapolated to `step`, ascending ids.
+  void inbox(const RadioMemory& held, std::int64_t step, std::vector<NeighbourBroadcast>& out) const;
 
  private:
-  struct Held {
-    NeighbourBroadcast state;
-    std::int64_t sent = 0;  ///< step it was sent at
-  };
   double dt_;
   double loss_;
   double rate_;
@@ -55,7 +72,6 @@ class Radio {
   std::int64_t auto_keep_ = 1;  ///< steps a state is kept with the automatic timeout
   bool ideal_ = true;
   std::uint64_t seed_;
-  std::vector<std::vector<Held>> held_;  ///< per receiver, ascending sender id; written only by its receiver's task
 };
 
 }  // namespace starling

@@ -215,21 +215,23 @@ TEST(StarlingController, DecisionsDoNotDependOnTheOrderUavsAreDecidedIn) {
     in.obstacles = obstacles;
     return in;
   };
-  StarlingController a(StarlingParams{}, context()), b(StarlingParams{}, context());
-  const Decision a0 = a.decide(input(0, 5));
-  const Decision a1 = a.decide(input(1, -5));
-  const Decision a0_again = a.decide(input(0, -5));  // latched: still turning left
-  const Decision b1 = b.decide(input(1, -5));
-  const Decision b0 = b.decide(input(0, 5));
-  const Decision b0_again = b.decide(input(0, -5));
+  const StarlingController c(StarlingParams{}, context());
+  std::vector<ControllerMemory> a(2), b(2);  // the two orders' memories, one slot per UAV
+  const Decision a0 = c.decide(input(0, 5), a[0]);
+  const Decision a1 = c.decide(input(1, -5), a[1]);
+  const Decision a0_again = c.decide(input(0, -5), a[0]);  // latched: still turning left
+  const Decision b1 = c.decide(input(1, -5), b[1]);
+  const Decision b0 = c.decide(input(0, 5), b[0]);
+  const Decision b0_again = c.decide(input(0, -5), b[0]);
   EXPECT_EQ(a0.u, b0.u);
   EXPECT_EQ(a1.u, b1.u);
   EXPECT_EQ(a0_again.u, b0_again.u);
   StarlingTerms t;
-  StarlingController c(StarlingParams{}, context());
-  c.decide(input(0, 5));
-  c.decide(input(0, -5), t);
+  ControllerMemory m;
+  c.decide(input(0, 5), m);
+  c.decide(input(0, -5), m, t);
   EXPECT_EQ(t.evasion.c_r, 1);
+  EXPECT_EQ(m.rotation.entries().size(), 1u);  // the latch lives in the memory slot, not the controller
 }
 
 TEST(StarlingSwarm, OrderRisesAbove095Within15sWithoutObstacles) {

@@ -8,10 +8,11 @@ namespace starling {
 namespace {
 
 Vec3 leader_at(const Scenario& s, double t) {
-  VirtualLeader l(s.leader);
+  const VirtualLeader l(s.leader);
+  LeaderState state = l.initial();
   const auto steps = static_cast<int>(std::llround(t / s.dt));
-  for (int k = 0; k < steps; ++k) l.advance(k * s.dt, s.dt);
-  return l.reference().q;
+  for (int k = 0; k < steps; ++k) l.advance(state, k * s.dt, s.dt);
+  return state.ref.q;
 }
 
 TEST(VirtualLeader, EllipseMatchesTheClosedForm) {
@@ -29,12 +30,13 @@ TEST(VirtualLeader, EllipseMatchesTheClosedForm) {
 
 TEST(VirtualLeader, StopAtClampsEachCoordinate) {
   const Scenario s = test::shipped_scenario("obstacle_dense");
-  VirtualLeader l(s.leader);
-  for (int k = 0; k < 1600; ++k) l.advance(k * s.dt, s.dt);
-  EXPECT_NEAR(l.reference().q.x(), 220, 1e-9);
-  EXPECT_NEAR(l.reference().q.y(), 220, 1e-9);
-  EXPECT_NEAR(l.reference().q.z(), 160, 1e-9);
-  EXPECT_EQ(l.reference().p, Vec3::Zero());
+  const VirtualLeader l(s.leader);
+  LeaderState state = l.initial();
+  for (int k = 0; k < 1600; ++k) l.advance(state, k * s.dt, s.dt);
+  EXPECT_NEAR(state.ref.q.x(), 220, 1e-9);
+  EXPECT_NEAR(state.ref.q.y(), 220, 1e-9);
+  EXPECT_NEAR(state.ref.q.z(), 160, 1e-9);
+  EXPECT_EQ(state.ref.p, Vec3::Zero());
   const Vec3 mid = leader_at(s, 36.675);  // x, y stop at 36.67 s; h keeps climbing
   EXPECT_NEAR(mid.x(), 220, 1e-9);
   EXPECT_NEAR(mid.z(), 146.7, 0.01);

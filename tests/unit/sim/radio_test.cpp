@@ -20,7 +20,7 @@ std::vector<NeighbourBroadcast> table(int n) {
 }
 
 TEST(Radio, IdealByDefault) {
-  const Radio r(RadioConfig{}, kDt, 1, 4);
+  const Radio r(RadioConfig{}, kDt, 1);
   EXPECT_TRUE(r.ideal());
   EXPECT_EQ(r.delay_steps(), 0);
   for (int k = 0; k < 10; ++k) EXPECT_TRUE(r.sends_at(k));
@@ -29,12 +29,13 @@ TEST(Radio, IdealByDefault) {
 TEST(Radio, LossFractionFallsInItsBinomialInterval) {
   RadioConfig c;
   c.loss = 0.07;
-  Radio r(c, kDt, 5, 200);
+  Radio r(c, kDt, 5);
+  RadioMemory m;
   const auto sent = table(200);
   std::vector<int> heard(199);
   std::iota(heard.begin(), heard.end(), 1);
   RadioTotals t;
-  for (int k = 0; k < 500; ++k) r.receive(0, k, heard, sent, t);
+  for (int k = 0; k < 500; ++k) r.receive(m, 0, k, heard, sent, t);
   ASSERT_EQ(t.in_range, 500 * 199);
   EXPECT_EQ(t.received + t.lost, t.in_range);
   const double n = static_cast<double>(t.in_range);
@@ -45,15 +46,16 @@ TEST(Radio, LossFractionFallsInItsBinomialInterval) {
 TEST(Radio, DelayedStatesAreExtrapolatedToNow) {
   RadioConfig c;
   c.delay = 0.05;
-  Radio r(c, kDt, 1, 3);
+  Radio r(c, kDt, 1);
+  RadioMemory m;
   EXPECT_FALSE(r.ideal());
   EXPECT_EQ(r.delay_steps(), 2);
   const auto sent = table(3);
   const std::vector<int> heard = {0, 2};
   RadioTotals t;
-  r.receive(1, 10, heard, sent, t);
+  r.receive(m, 1, 10, heard, sent, t);
   std::vector<NeighbourBroadcast> in;
-  r.inbox(1, 12, in);
+  r.inbox(m, 12, in);
   ASSERT_EQ(in.size(), 2u);
   EXPECT_EQ(in[0].id, 0);
   EXPECT_EQ(in[1].id, 2);
@@ -65,17 +67,18 @@ TEST(Radio, DelayedStatesAreExtrapolatedToNow) {
 TEST(Radio, ForgetsStatesOlderThanTheTimeout) {
   RadioConfig c;
   c.timeout = 0.5;  // 20 steps
-  Radio r(c, kDt, 1, 2);
+  Radio r(c, kDt, 1);
+  RadioMemory m;
   const auto sent = table(2);
   const std::vector<int> heard = {1};
   RadioTotals t;
   std::vector<NeighbourBroadcast> in;
-  r.receive(0, 0, heard, sent, t);
-  r.forget(0, 20);
-  r.inbox(0, 20, in);
+  r.receive(m, 0, 0, heard, sent, t);
+  r.forget(m, 20);
+  r.inbox(m, 20, in);
   EXPECT_EQ(in.size(), 1u);
-  r.forget(0, 21);
-  r.inbox(0, 21, in);
+  r.forget(m, 21);
+  r.inbox(m, 21, in);
   EXPECT_TRUE(in.empty());
 }
 
@@ -83,24 +86,26 @@ TEST(Radio, AutomaticTimeoutKeepsAStateUntilTheNextShouldHaveArrived) {
   RadioConfig c;
   c.rate_hz = 10;  // every 4 steps
   c.delay = 0.025;
-  Radio r(c, kDt, 1, 2);
+  Radio r(c, kDt, 1);
+  RadioMemory m;
   const auto sent = table(2);
   const std::vector<int> heard = {1};
   RadioTotals t;
   std::vector<NeighbourBroadcast> in;
-  r.receive(0, 0, heard, sent, t);  // arrives at step 1, the next at step 5
-  r.forget(0, 4);
-  r.inbox(0, 4, in);
+  r.receive(m, 0, 0, heard, sent, t);  // arrives at step 1, the next at step 5
+  r.forget(m, 4);
+  r.inbox(m, 4, in);
   EXPECT_EQ(in.size(), 1u);
-  r.forget(0, 5);
-  r.inbox(0, 5, in);
+  r.forget(m, 5);
+  r.inbox(m, 5, in);
   EXPECT_TRUE(in.empty());
 }
 
 TEST(Radio, BroadcastsAtItsRate) {
   RadioConfig c;
   c.rate_hz = 10;
-  const Radio r(c, kDt, 1, 1);
+  const Radio r(c, kDt, 1);
+  RadioMemory m;
   int sends = 0;
   for (int k = 0; k < 400; ++k) sends += r.sends_at(k);
   EXPECT_EQ(sends, 100);

@@ -51,7 +51,7 @@ TEST(Wind, AUavWithoutCommandsDriftsByTheMeanWind) {
     still = integrate(still, hold_still, p, kDt);
     const AutopilotCommand hold_windy{windy.V, windy.psi, windy.position.z()};
     windy = integrate(windy, hold_windy, p, kDt);
-    windy.position += kDt * w.wind(gust);  // as Simulation::decide_and_integrate
+    windy.position += kDt * w.wind(gust);  // as the decide-and-integrate phase (src/sim/phase_decide.cpp)
     gust = w.next_gust(gust, 0, k + 1);
   }
   // The altitude hold fights the vertical wind; the horizontal drift is exact.

@@ -1,0 +1,38 @@
+#include "workspace.hpp"
+
+#include <oneapi/tbb/info.h>
+
+#include <algorithm>
+
+namespace starling {
+
+void Scratch::reserve(std::size_t rays, std::size_t obstacles, std::size_t neighbours) {
+  candidates.reserve(obstacles);
+  reading.ranges.reserve(rays);
+  perception.reserve(rays);
+  truth.reserve(obstacles);
+  inbox.reserve(neighbours);
+}
+
+Parallel::Parallel(int threads, std::size_t rays, std::size_t obstacles, std::size_t neighbours)
+    : arena(threads > 0 ? threads : tbb::info::default_concurrency()), scratch([=] {
+        Scratch s;
+        s.reserve(rays, obstacles, neighbours);
+        return s;
+      }) {}
+
+Workspace::Workspace(const Model& m, int threads)
+    : parallel(threads, m.sensor.fan().size(), m.scenario.obstacles.size(), m.inbox_room),
+      world(m.scenario.obstacles, m.scenario.swarm.count, m.scenario.vehicle.body_radius, m.scenario.safety_margin,
+            m.scenario.sensor.mesh_tolerance),
+      grid(m.scenario.radio.range) {
+  const std::size_t n = m.uav_count;
+  positions.resize(n);
+  next.resize(n);
+  next_modes.resize(n);
+  hits.resize(n);
+  bad_command.resize(n);
+  nearest.resize(n);
+}
+
+}  // namespace starling

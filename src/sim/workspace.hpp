@@ -1,0 +1,76 @@
+#pragma once
+// The scratch of a step (docs/ARCHITECTURE.md, "The data of a step"): buffers
+// each phase fills and the next reads within one step, the Bullet world (its
+// poses are synced from the State) and the thread pool. Nothing here carries
+// over from one step to the next, so a Workspace is rebuilt from Model +
+// State on restore; the buffers keep their capacity, so steps do not allocate.
+
+#include <oneapi/tbb/blocked_range.h>
+#include <oneapi/tbb/enumerable_thread_specific.h>
+#include <oneapi/tbb/parallel_for.h>
+#include <oneapi/tbb/task_arena.h>
+
+#include <cstdint>
+#include <vector>
+
+#include "starling/metrics/metrics.hpp"
+#include "starling/sensing/perception.hpp"
+#include "starling/sim/model.hpp"
+#include "starling/sim/neighbour_grid.hpp"
+#include "starling/world/collision_world.hpp"
+
+namespace starling {
+
+/// One worker thread's buffers.
+struct Scratch {
+  std::vector<int> candidates;
+  SensorReading reading;
+  PerceptionScratch perception;
+  std::vector<ObstacleEstimate> truth;
+  std::vector<NeighbourBroadcast> inbox;  ///< the deciding UAV's received broadcasts
+
+  /// Room for a reading of `rays`, every obstacle and `neighbours` broadcasts.
+  void reserve(std::size_t rays, std::size_t obstacles, std::size_t neighbours);
+};
+
+/// The thread pool of one simulation and its per-thread scratch.
+struct Parallel {
+  Parallel(int threads, std::size_t rays, std::size_t obstacles, std::size_t neighbours);
+  tbb::task_arena arena;
+  tbb::enumerable_thread_specific<Scratch> scratch;  // one per worker thread, made with room to spare
+
+  template <class Fn>
+  void for_each(std::size_t n, Fn&& fn) {
+    arena.execute([&] {
+      tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 16), [&](const tbb::blocked_range<std::size_t>& r) {
+        Scratch& s = scratch.local();
+        for (std::size_t i = r.begin(); i != r.end(); ++i) fn(i, s);
+      });
+    });
+  }
+};
+
+struct Workspace {
+  Workspace(const Model& model, int threads);
+
+  Parallel parallel;
+  CollisionWorld world;
+  NeighbourGrid grid;
+  std::vector<Vec3> positions;  ///< m, per UAV: where the world places its body
+  std::vector<UavState> next;
+  std::vector<Mode> next_modes;
+  std::vector<LimitHits> hits;
+  std::vector<std::uint8_t> bad_command;  ///< per UAV, this step: its command was not finite
+  std::vector<double> nearest;  ///< m, distance to the nearest neighbour within radio range (+inf if none)
+  std::vector<UavState> flying_uavs;  ///< metrics input once a UAV stopped
+  std::vector<Mode> flying_modes;
+  MetricsScratch metrics;
+
+  // For observers (the renderer, Python): the last scans. Not State: they only
+  // show what sensing did, and are refilled at the next reading.
+  int watched_uav = -1;
+  SensorReading watched_reading;
+  std::vector<SensorReading> readings;  ///< per UAV after keep_readings(), else empty
+};
+
+}  // namespace starling
