@@ -51,6 +51,8 @@ class Simulation {
   State snapshot() const { return state_; }
   /// Puts a state back (one of this scenario's: same UAV count, radio and
   /// sensor set-up; throws InputError otherwise) and syncs the Bullet world to it.
+  /// Not restored: what observers keep (watched_reading(), reading()) and the
+  /// external controller's commands, which belong to its caller.
   void restore(const State& state);
   /// The hash of state() (state_hash, XXH3 over every field).
   std::uint64_t state_hash() const { return starling::state_hash(state_); }

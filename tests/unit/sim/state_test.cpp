@@ -123,6 +123,22 @@ INSTANTIATE_TEST_SUITE_P(Scenarios, StateRestore,
                                   std::to_string(std::get<2>(info.param)) + "threads";
                          });
 
+TEST(StateRestoreChecks, FaultsBeforeAndAfterTheSnapshotReplayAlike) {
+  Scenario s = test::shipped_scenario("static_and_dynamic", {"conditions=realistic", "swarm.count=16"});
+  s.faults = {{3, 6.0, FaultKind::stop}, {5, 1.0, FaultKind::radio}, {7, 2.0, FaultKind::sensor},
+              {9, 1.5, FaultKind::stop}, {2, 4.0, FaultKind::radio}};
+  Simulation sim(s, 2);
+  for (int k = 0; k < 100; ++k) sim.step();  // t = 2.5 s: three faults applied, two to come
+  const State snap = sim.snapshot();
+  EXPECT_EQ(snap.next_fault, 3u);
+  const Continuation first = continue_for(sim, 200);
+  EXPECT_EQ(sim.fault_totals().applied, 5);
+  Simulation other(s, 1);
+  other.restore(snap);
+  expect_identical(first, continue_for(other, 200));
+  EXPECT_EQ(first_difference(sim.state(), other.state()), "");
+}
+
 TEST(StateHash, TwoRunsOfAScenarioHashAlike) {
   const Scenario s = test::shipped_scenario("dynamic_threat", {"conditions=realistic", "swarm.count=8"});
   Simulation a(s, 1), b(s, 2);
