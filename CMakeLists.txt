@@ -29,6 +29,8 @@ find_package(CLI11 REQUIRED)
 find_package(TBB REQUIRED)
 pkg_check_modules(MUPARSER REQUIRED IMPORTED_TARGET muparser)
 find_package(tinyobjloader REQUIRED)  # OBJ meshes: obstacles (world) and the renderer's UAV
+# xxHash (XXH3): the simulation State hash (sim/state_hash.cpp).
+pkg_check_modules(XXHASH REQUIRED IMPORTED_TARGET libxxhash)
 if(STARLING_MPI)
   find_package(MPI REQUIRED COMPONENTS CXX)
 endif()
