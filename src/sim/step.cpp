@@ -1,4 +1,4 @@
-// The fixed step pipeline (docs/MODEL.md §2.6, docs/ARCHITECTURE.md): a short
+// The fixed step pipeline (docs/SPEC.md §2.6, docs/ARCHITECTURE.md): a short
 // list of named phases over (Model, State, Workspace), and the state a run
 // starts from.
 

@@ -14,12 +14,19 @@ void Scratch::reserve(std::size_t rays, std::size_t obstacles, std::size_t neigh
   inbox.reserve(neighbours);
 }
 
+#ifdef STARLING_STEP_ON_WORK_POOL
+Parallel::Parallel(int threads, std::size_t rays, std::size_t obstacles, std::size_t neighbours)
+    : blocks(static_cast<std::size_t>(threads > 0 ? threads : tbb::info::default_concurrency())) {
+  for (Scratch& s : blocks) s.reserve(rays, obstacles, neighbours);
+}
+#else
 Parallel::Parallel(int threads, std::size_t rays, std::size_t obstacles, std::size_t neighbours)
     : arena(threads > 0 ? threads : tbb::info::default_concurrency()), scratch([=] {
         Scratch s;
         s.reserve(rays, obstacles, neighbours);
         return s;
       }) {}
+#endif
 
 Workspace::Workspace(const Model& m, int threads)
     : parallel(threads, m.sensor.fan().size(), m.scenario.obstacles.size(), m.inbox_room),

@@ -13,6 +13,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "starling/common/work_pool.hpp"
 #include "starling/metrics/metrics.hpp"
 #include "starling/sensing/perception.hpp"
 #include "starling/sim/model.hpp"
@@ -33,9 +34,33 @@ struct Scratch {
   void reserve(std::size_t rays, std::size_t obstacles, std::size_t neighbours);
 };
 
+// Under ThreadSanitizer the phases run on the project's own work pool instead
+// of oneTBB: Debian's libtbb is not instrumented, so TSan cannot see the join
+// at the end of a parallel_for and would report every read of its results.
+// Each thread then takes one contiguous block of UAVs, so what TSan checks is
+// the phases' own code: no two UAVs' tasks may touch the same data.
+#if defined(__SANITIZE_THREAD__)
+#define STARLING_STEP_ON_WORK_POOL 1
+#elif defined(__has_feature)
+#if __has_feature(thread_sanitizer)
+#define STARLING_STEP_ON_WORK_POOL 1
+#endif
+#endif
+
 /// The thread pool of one simulation and its per-thread scratch.
 struct Parallel {
   Parallel(int threads, std::size_t rays, std::size_t obstacles, std::size_t neighbours);
+#ifdef STARLING_STEP_ON_WORK_POOL
+  std::vector<Scratch> blocks;  // one per thread, each thread's block of UAVs
+
+  template <class Fn>
+  void for_each(std::size_t n, Fn&& fn) {
+    const std::size_t t = blocks.size();
+    run_jobs(t, static_cast<int>(t), [&](std::size_t k) {
+      for (std::size_t i = n * k / t; i < n * (k + 1) / t; ++i) fn(i, blocks[k]);
+    });
+  }
+#else
   tbb::task_arena arena;
   tbb::enumerable_thread_specific<Scratch> scratch;  // one per worker thread, made with room to spare
 
@@ -48,6 +73,7 @@ struct Parallel {
       });
     });
   }
+#endif
 };
 
 struct Workspace {
