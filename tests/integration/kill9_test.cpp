@@ -64,7 +64,7 @@ TEST(Kill9, SweepKilledAtRandomMomentsAndResumedGivesTheSameTables) {
   const auto sweep = dir / "sweep.yaml";
   std::ofstream(sweep) << "base: " << source_path("scenarios/dynamic_threat.yaml").string() << "\n"
                        << "controllers: [starling, olfati_saber]\n"
-                       << "seeds: 4\n"  // 2 controllers x 2 counts x 4 seeds = 16 runs
+                       << "seeds: 8\n"  // 2 controllers x 2 counts x 8 seeds = 32 runs
                        << "grid:\n  swarm.count: [4, 6]\n"
                        << "set: {duration: 3}\n";
   const auto whole = dir / "whole", killed = dir / "killed";
@@ -76,7 +76,10 @@ TEST(Kill9, SweepKilledAtRandomMomentsAndResumedGivesTheSameTables) {
   // Each attempt is killed at a random moment after it has stored at least one more row than the
   // attempt before (so every kill lands while runs are in flight, and the sweep progresses), within
   // about two runs' time of that row.
-  const long per_run_ms = std::max<long>(1, full_ms / 16);
+  // Six attempts advance the sweep by about three rows each, well short of its 32 runs,
+  // however slow the machine (ASan, a loaded CI runner): the kills leave runs to resume.
+  constexpr std::size_t kRuns = 32;
+  const long per_run_ms = std::max<long>(1, full_ms / static_cast<long>(kRuns));
   std::mt19937 rng = moments();
   std::uniform_int_distribution<long> extra(0, 2 * per_run_ms);
   const std::vector<std::string> args = {"sweep", sweep.string(), "--out", killed.string(), "--jobs", "2",
@@ -98,13 +101,14 @@ TEST(Kill9, SweepKilledAtRandomMomentsAndResumedGivesTheSameTables) {
     std::cout << "attempt " << attempt << ": " << before << " rows stored before, SIGKILL " << ms
               << " ms after the next" << (died ? "" : " (had finished)") << "\n";
     kills += died;
-    // An unfinished sweep has no tables.
-    if (died) {
+    // An unfinished sweep has no tables. (Once every run is stored the sweep is writing them, and
+    // a kill then may leave the finished ones.)
+    if (died && stored() < kRuns) {
       EXPECT_FALSE(fs::exists(killed / "aggregate.csv")) << attempt;
     }
   }
   EXPECT_GE(kills, 5);
-  EXPECT_LT(stored(), 16u) << "the kills left nothing to resume";
+  EXPECT_LT(stored(), kRuns) << "the kills left nothing to resume";
 
   const auto again = run_cli(args);
   ASSERT_EQ(again.exit_code, 0) << again.output;
