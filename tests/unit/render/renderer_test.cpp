@@ -11,6 +11,7 @@
 #include "starling/common/errors.hpp"
 #include "starling/render/palette.hpp"
 #include "starling/render/png_writer.hpp"
+#include "support/box_mesh.hpp"
 
 namespace starling::render {
 namespace {
@@ -76,13 +77,7 @@ TEST(Renderer, TopCameraSeesTheCylinderTopAtItsProjectedCentreAndGroundInTheCorn
 
 TEST(Renderer, TopCameraSeesAMeshRoofAndTheGround) {
   // A 12 x 12 x 15 m box from an OBJ-like triangle list, its origin on the ground at h = 3.
-  ObjTriangles box;
-  for (int i = 0; i < 8; ++i) box.vertices.emplace_back(i & 1 ? 6.0 : -6.0, i & 2 ? 6.0 : -6.0, i & 4 ? 15.0 : 0.0);
-  const int faces[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
-  for (const auto& f : faces) {
-    box.triangles.push_back({f[0], f[1], f[2]});
-    box.triangles.push_back({f[0], f[2], f[3]});
-  }
+  const ObjTriangles box = test::box_mesh({-6, -6, 0}, {6, 6, 15});
   SceneSnapshot scene = one_cylinder();
   scene.obstacles.clear();
   ObstacleView m;

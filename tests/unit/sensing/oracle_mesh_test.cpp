@@ -8,19 +8,14 @@
 
 #include "starling/sensing/oracle_sensor.hpp"
 #include "starling/sensing/wall_chain.hpp"
+#include "support/box_mesh.hpp"
 
 namespace starling {
 namespace {
 
 ObstacleSpec wall_mesh() {
   // A closed box x in [-10, 10], y in [-1, 1], z in [0, 30], origin at (0, 20, 0).
-  ObjTriangles o;
-  for (int i = 0; i < 8; ++i) o.vertices.emplace_back(i & 1 ? 10.0 : -10.0, i & 2 ? 1.0 : -1.0, i & 4 ? 30.0 : 0.0);
-  const int faces[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
-  for (const auto& f : faces) {
-    o.triangles.push_back({f[0], f[1], f[2]});
-    o.triangles.push_back({f[0], f[2], f[3]});
-  }
+  const ObjTriangles o = test::box_mesh({-10, -1, 0}, {10, 1, 30});
   ObstacleSpec s;
   s.shape = ShapeType::mesh;
   s.center = {0, 20, 0};

@@ -9,21 +9,13 @@
 
 #include "starling/world/collision_world.hpp"
 #include "support/test_support.hpp"
+#include "support/box_mesh.hpp"
 
 namespace starling {
 namespace {
 
 /// A closed box x in [-1, 1], y in [-0.25, 0.25], z in [0, 1], wound outward (a wall's shape).
-ObjTriangles wall_obj() {
-  ObjTriangles o;
-  for (int i = 0; i < 8; ++i) o.vertices.emplace_back(i & 1 ? 1.0 : -1.0, i & 2 ? 0.25 : -0.25, i & 4 ? 1.0 : 0.0);
-  const int faces[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
-  for (const auto& f : faces) {
-    o.triangles.push_back({f[0], f[1], f[2]});
-    o.triangles.push_back({f[0], f[2], f[3]});
-  }
-  return o;
-}
+ObjTriangles wall_obj() { return test::box_mesh({-1, -0.25, 0}, {1, 0.25, 1}); }
 
 constexpr double kYaw = 0.3, kScale = 4.0;  // the wall: 8 m long, 2 m thick, 4 m high
 const Vec3 kOrigin(10, 5, 0);
