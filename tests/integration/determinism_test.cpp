@@ -14,17 +14,9 @@ namespace starling {
 namespace {
 
 using test::state_hash;
-std::vector<std::string> shipped() {
-  std::vector<std::string> names;
-  for (const auto& e : std::filesystem::directory_iterator(test::source_path("scenarios")))
-    if (e.path().extension() == ".yaml") names.push_back(e.path().stem().string());
-  std::sort(names.begin(), names.end());
-  return names;
-}
-
 
 TEST(Determinism, EveryShippedScenarioIsIndependentOfTheThreadCount) {
-  const auto names = shipped();
+  const auto names = test::shipped_scenario_names();
   ASSERT_GE(names.size(), 3u);
   for (const auto& name : names) {
     // A short horizon that still reaches the first obstacles of the paper scenarios.

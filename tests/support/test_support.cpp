@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <functional>
@@ -45,6 +46,14 @@ Scenario shipped_scenario(const std::string& name, const std::vector<std::string
   std::vector<Override> o;
   for (const auto& s : overrides) o.push_back(Override::parse(s));
   return load_scenario(source_path("scenarios/" + name + ".yaml").string(), o);
+}
+
+std::vector<std::string> shipped_scenario_names() {
+  std::vector<std::string> names;
+  for (const auto& e : std::filesystem::directory_iterator(source_path("scenarios")))
+    if (e.path().extension() == ".yaml") names.push_back(e.path().stem().string());
+  std::sort(names.begin(), names.end());
+  return names;
 }
 
 CommandResult run_cli(const std::vector<std::string>& args) {

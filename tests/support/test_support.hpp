@@ -17,6 +17,8 @@ namespace starling::test {
 std::filesystem::path source_path(const std::string& relative);
 /// A fresh, empty directory unique to the running test.
 std::filesystem::path scratch_dir(const std::string& tag = "");
+/// Names (file stems) of every scenario shipped in scenarios/, sorted.
+std::vector<std::string> shipped_scenario_names();
 /// Loads a shipped scenario with overrides given as "key=value" strings.
 Scenario shipped_scenario(const std::string& name, const std::vector<std::string>& overrides = {});
 /// Runs the scenario to its end on `threads` threads and returns an FNV-1a

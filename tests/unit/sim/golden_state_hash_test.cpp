@@ -58,14 +58,6 @@ std::string golden_line(const std::string& name) {
   return line.str();
 }
 
-std::vector<std::string> shipped_scenarios() {
-  std::vector<std::string> names;
-  for (const auto& e : std::filesystem::directory_iterator(test::source_path("scenarios")))
-    if (e.path().extension() == ".yaml") names.push_back(e.path().stem().string());
-  std::sort(names.begin(), names.end());
-  return names;
-}
-
 /// name -> its line in the golden file.
 std::map<std::string, std::string> read_golden() {
   std::map<std::string, std::string> lines;
@@ -87,7 +79,7 @@ void write_golden(const std::vector<std::string>& lines) {
 }
 
 TEST(GoldenStateHash, EveryShippedScenarioEndsInItsPinnedState) {
-  const std::vector<std::string> names = shipped_scenarios();
+  const std::vector<std::string> names = test::shipped_scenario_names();
   ASSERT_FALSE(names.empty());
   std::vector<std::string> lines;
   for (const std::string& name : names) lines.push_back(golden_line(name));
