@@ -19,7 +19,11 @@ record_every: 4
 swarm:
   count: 10000
   init: {x: [-170, 0], y: [-85, 85], h: [20, 190], speed: [8, 10], climb_rate: [0, 0], heading: [-0.3, 0.3]}
-controller: {type: starling}
+# Starlings' own rule (7 nearest; docs/MODEL.md, "Topological interaction"), and a
+# navigation spring c6 scaled to the flock: the paper's c6 = 1 /s^2 suits its
+# 10-m swarm, but pulls a UAV 85 m from the leader at 85 m/s^2, which folds a
+# 170-m flock onto one point (order 0.07 at t = 1 s; docs/PERFORMANCE.md).
+controller: {type: starling, interaction: topological, c6: 0.02}
 sensor: {type: raycast, range: 15, azimuth_rays: 36, elevation_rays: 5, elevation_spread_deg: 60, rate_hz: 40}
 leader:
   start: [-85, 0, 105]

@@ -17,14 +17,15 @@ double position_gain(double r, double d, PositionForm form) {
 }
 
 Vec3 position_force(const Vec3& qi, std::span<const NeighbourBroadcast> neighbours, double R, double d,
-                    PositionForm form, PositionDirection direction, bool repulsion_only) {
+                    PositionForm form, PositionDirection direction, PositionPart part) {
   Vec3 f = Vec3::Zero();
   for (const NeighbourBroadcast& n : neighbours) {
     const Vec3 offset = n.q - qi;
     const double r = offset.norm();
     if (r > R || r < 1e-9) continue;  // outside (1), or coincident: no direction
     const double g = position_gain(r, d, form);
-    if (repulsion_only && g > 0.0) continue;
+    if (part == PositionPart::repulsion && g > 0.0) continue;
+    if (part == PositionPart::attraction && g <= 0.0) continue;
     f += direction == PositionDirection::unit ? Vec3(g / r * offset) : Vec3(g * offset);
   }
   return f;

@@ -5,6 +5,7 @@
 #include "starling/control/collective_pattern.hpp"
 #include "starling/control/local_following.hpp"
 #include "starling/control/navigation.hpp"
+#include "starling/control/topological_set.hpp"
 
 namespace starling {
 
@@ -24,9 +25,20 @@ Decision StarlingController::decide(const DecisionInput& in, ControllerMemory& m
   t.gamma = t.evasion.gamma ? 1 : 0;
   t.f_obs = t.evasion.force;
 
-  // Collective pattern (3), (4).
-  t.f_pos = position_force(self.q, in.neighbours, p_.R, p_.d, p_.position_form, p_.position_direction);
-  t.f_vel = alignment_error(self.q, self.p, in.neighbours, p_.R, p_.alignment_normalise);
+  // Collective pattern (3), (4). Topological: alignment, cohesion and local
+  // following from the k nearest, separation from every neighbour closer than d.
+  thread_local TopologicalBuffer buffer;  // per thread: no 3.5 kB to initialise per decision
+  const bool topological = p_.interaction == Interaction::topological;
+  const std::span<const NeighbourBroadcast> flock =
+      topological ? nearest_neighbours(self.q, in.neighbours, p_.R, p_.topological_neighbours, buffer) : in.neighbours;
+  if (topological)
+    t.f_pos = position_force(self.q, in.neighbours, p_.R, p_.d, p_.position_form, p_.position_direction,
+                             PositionPart::repulsion) +
+              position_force(self.q, flock, p_.R, p_.d, p_.position_form, p_.position_direction,
+                             PositionPart::attraction);
+  else
+    t.f_pos = position_force(self.q, in.neighbours, p_.R, p_.d, p_.position_form, p_.position_direction);
+  t.f_vel = alignment_error(self.q, self.p, flock, p_.R, p_.alignment_normalise);
 
   // Local-following pattern (9)-(13), within the scope of A7.
   bool allowed = false;
@@ -36,11 +48,10 @@ Decision StarlingController::decide(const DecisionInput& in, ControllerMemory& m
     case LofScope::evading_leader_only: allowed = true; break;
   }
   t.beta = 1;
-  if (allowed && !in.neighbours.empty()) {
-    const LeaderChoice leader =
-        choose_local_leader(self, in.neighbours, p_, p_.lof_scope == LofScope::evading_leader_only);
+  if (allowed && !flock.empty()) {
+    const LeaderChoice leader = choose_local_leader(self, flock, p_, p_.lof_scope == LofScope::evading_leader_only);
     if (leader.found()) {
-      const NeighbourBroadcast& l = in.neighbours[static_cast<std::size_t>(leader.neighbour)];
+      const NeighbourBroadcast& l = flock[static_cast<std::size_t>(leader.neighbour)];
       t.beta = 0;
       t.leader_id = l.id;
       t.f_lof = self.p - l.p;  // (13)
@@ -56,7 +67,8 @@ Decision StarlingController::decide(const DecisionInput& in, ControllerMemory& m
   // neighbours can outweigh f_obs and pull the UAV in; an evader then keeps
   // only the repulsion from neighbours closer than d.
   if (t.gamma && p_.evasion_priority) {
-    t.f_nei = p_.c3 * position_force(self.q, in.neighbours, p_.R, p_.d, p_.position_form, p_.position_direction, true);
+    t.f_nei = p_.c3 * position_force(self.q, in.neighbours, p_.R, p_.d, p_.position_form, p_.position_direction,
+                                     PositionPart::repulsion);
     if (!p_.evader_excludes_alignment) t.f_nei -= p_.c4 * (t.beta ? t.f_vel : t.f_lof);
   }
 

@@ -3,6 +3,7 @@
 #include <cassert>
 
 #include "starling/control/starling_controller.hpp"
+#include "starling/control/topological_set.hpp"
 
 namespace starling {
 
@@ -102,6 +103,11 @@ void StarlingParams::visit(ParamVisitor& v) {
          "so the attraction of the flock cannot outweigh f_obs");
   v.choice("zone_reference", zone_reference, kZoneReferenceNames,
            "Decision 3: virtual zone = estimated radius + obstacle_clearance (surface) or R_d (centre)");
+  v.choice("interaction", interaction, kInteractionNames,
+           "alignment, cohesion and local following from every neighbour within R (metric, the paper) or from "
+           "the topological_neighbours nearest within R (topological); separation from every one closer than d");
+  v.integer("topological_neighbours", topological_neighbours, Bound::between(1, kMaxTopologicalNeighbours),
+            "k of the topological interaction (starlings: 6-7, Ballerini et al. 2008)");
 }
 
 std::unique_ptr<Controller> StarlingParams::make(const ControllerContext& context) const {

@@ -22,10 +22,12 @@ inline bool in_neighbour_set(const Vec3& qi, const Vec3& qj, double R) { return 
 
 /// f_pos of eq. (3): sum over the neighbours within R of g(r_ij) times n_ij
 /// (unit, A1 default) or times q_j - q_i (offset). A neighbour at the same
-/// position (r below 1e-9 m) has no direction and is skipped. With
-/// `repulsion_only`, only the neighbours closer than d (g < 0) count.
+/// position (r below 1e-9 m) has no direction and is skipped. `part` keeps
+/// every neighbour (both), only those closer than d (repulsion, g <= 0) or
+/// only those farther than d (attraction, g > 0).
+enum class PositionPart { both, repulsion, attraction };
 Vec3 position_force(const Vec3& qi, std::span<const NeighbourBroadcast> neighbours, double R, double d,
-                    PositionForm form, PositionDirection direction, bool repulsion_only = false);
+                    PositionForm form, PositionDirection direction, PositionPart part = PositionPart::both);
 
 /// f_vel of eq. (4): sum over the neighbours within R of p_i - p_j, divided by
 /// their number if `normalise` (A3). Zero without neighbours. m/s.

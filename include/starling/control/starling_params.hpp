@@ -76,6 +76,12 @@ inline constexpr std::array<std::string_view, 2> kEvasionFrameNames = {"ground",
 enum class ZoneReference { surface, centre };
 inline constexpr std::array<std::string_view, 2> kZoneReferenceNames = {"surface", "centre"};
 
+/// Which neighbours align and attract: every one within R (metric, the
+/// paper) or the k nearest within R (topological, as real starlings do).
+/// Separation always comes from every neighbour closer than d.
+enum class Interaction { metric, topological };
+inline constexpr std::array<std::string_view, 2> kInteractionNames = {"metric", "topological"};
+
 struct StarlingParams final : ControllerParams {
   // Table 1 gains and distances.
   double R = 15.0;                  ///< m, neighbour radius of (1), 3-D distance
@@ -111,6 +117,8 @@ struct StarlingParams final : ControllerParams {
   bool evader_excludes_alignment = true;      ///< A12
   bool evasion_priority = false;              ///< safe profile: an evader keeps only the repulsion of the position term
   ZoneReference zone_reference = ZoneReference::surface;
+  Interaction interaction = Interaction::metric;  ///< no profile changes it
+  int topological_neighbours = 7;                 ///< k of the topological interaction
 
   std::string_view type() const override { return "starling"; }
   std::unique_ptr<ControllerParams> clone() const override { return std::make_unique<StarlingParams>(*this); }

@@ -6,6 +6,8 @@
 
 #include <vector>
 
+#include "starling/common/errors.hpp"
+#include "starling/control/topological_set.hpp"
 #include "starling/scenario/load_scenario.hpp"
 #include "starling/sim/simulation.hpp"
 
@@ -234,6 +236,54 @@ TEST(StarlingController, DecisionsDoNotDependOnTheOrderUavsAreDecidedIn) {
   EXPECT_EQ(m.rotation.entries().size(), 1u);  // the latch lives in the memory slot, not the controller
 }
 
+TEST(StarlingController, TopologicalInteractionAttractsAndAlignsToTheKNearestAndRepelsFromAllClose) {
+  StarlingParams metric;
+  StarlingParams topological;
+  topological.interaction = Interaction::topological;
+  topological.topological_neighbours = 1;
+  // Neighbour 1 at 2 m (nearest), 2 at 3 m (also closer than d = 5 m), 3 at
+  // 12 m (attracts under the metric rule) and flying across.
+  std::vector<NeighbourBroadcast> n = {{1, Vec3(0, 2, 0), Vec3(8, 0, 0), Mode::collective},
+                                       {2, Vec3(0, -3, 0), Vec3(8, 0, 0), Mode::collective},
+                                       {3, Vec3(12, 0, 0), Vec3(0, 8, 0), Mode::collective}};
+  DecisionInput in;
+  in.self = uav(0, Vec3::Zero(), {8, 0, 0});
+  in.neighbours = n;
+  in.leader = {Vec3::Zero(), Vec3(8, 0, 0)};
+  StarlingTerms tm, tt;
+  StarlingController(metric, context()).decide(in, tm);
+  StarlingController(topological, context()).decide(in, tt);
+  auto part = [&](std::size_t j) {
+    return position_force(in.self.q, {&n[j], 1}, metric.R, metric.d, metric.position_form, metric.position_direction);
+  };
+  EXPECT_NEAR((tm.f_pos - (part(0) + part(1) + part(2))).norm(), 0.0, 1e-12);
+  EXPECT_NEAR((tt.f_pos - (part(0) + part(1))).norm(), 0.0, 1e-12);  // both repel; 3 is not in the set
+  EXPECT_GT(tm.f_vel.norm(), 1.0);                                   // 3 flies across
+  EXPECT_NEAR(tt.f_vel.norm(), 0.0, 1e-12);                          // the set {1} flies as UAV 0 does
+  // With k = 3 every neighbour within R is in the set: the metric terms exactly.
+  topological.topological_neighbours = 3;
+  StarlingController(topological, context()).decide(in, tt);
+  EXPECT_NEAR((tt.f_pos - tm.f_pos).norm(), 0.0, 1e-12);
+  EXPECT_EQ(tt.f_vel, tm.f_vel);
+}
+
+TEST(StarlingProfiles, InteractionIsMetricInEveryPresetAndItsKeysAreChecked) {
+  const std::string base = "duration: 1\nleader: {start: [0, 0, 0], velocity: [6, 6, 4]}\n";
+  for (const char* profile : {"calibrated", "literal", "safe"}) {
+    const Scenario s = parse_scenario(base + "controller: {type: starling, profile: " + profile + "}\n", "s");
+    EXPECT_EQ(dynamic_cast<const StarlingParams&>(*s.controller.params).interaction, Interaction::metric);
+  }
+  const Scenario t = parse_scenario(
+      base + "controller: {type: starling, interaction: topological, topological_neighbours: 6}\n", "t");
+  const auto& p = dynamic_cast<const StarlingParams&>(*t.controller.params);
+  EXPECT_EQ(p.interaction, Interaction::topological);
+  EXPECT_EQ(p.topological_neighbours, 6);
+  for (const char* bad : {"topological_neighbours: 0", "topological_neighbours: 65", "interaction: nearest"}) {
+    SCOPED_TRACE(bad);
+    EXPECT_THROW(parse_scenario(base + "controller: {type: starling, " + bad + "}\n", "bad"), InputError);
+  }
+}
+
 TEST(StarlingSwarm, OrderRisesAbove095Within15sWithoutObstacles) {
   // The paper's random initial state (docs/MODEL.md, Vehicle), 50 UAVs, the
   // obstacle_dense leader, no obstacles.
@@ -253,6 +303,32 @@ leader: {start: [0, 0, 0], velocity: [6, 6, 4]}
     while (sim.step_index() < sim.scenario().step_count()) sim.step();
     EXPECT_LT(start, 0.95);
     EXPECT_GT(sim.metrics().order, 0.95);
+  }
+}
+
+TEST(StarlingSwarm, TopologicalFlockOrdersWithoutContactsOnGeneratedSwarms) {
+  // Swarms of other sizes, in a box scaled to keep the paper's initial
+  // density, flying with the 7-nearest rule: the flock orders and, once the
+  // uniform random start (which can place two UAVs within a body width) has
+  // spread out, no two UAVs touch. The metric rule fails this at 300 (its
+  // summed attraction packs the flock: contacts in 90 recorded samples).
+  for (const auto& [count, seed] : {std::pair{30, 4}, std::pair{120, 5}, std::pair{300, 6}}) {
+    SCOPED_TRACE(count);
+    const double side = 10.0 * std::cbrt(count / 50.0);
+    const std::string box = "[0, " + std::to_string(side) + "]";
+    const std::string text = "name: free_flight\nduration: 20\nswarm:\n  count: " + std::to_string(count) +
+                             "\n  init: {x: " + box + ", y: " + box + ", h: " + box +
+                             ", speed: [5, 10], climb_rate: [0, 1], heading: [-1.5708, 1.5708]}\n"
+                             "controller: {type: starling, interaction: topological}\n"
+                             "leader: {start: [0, 0, 0], velocity: [6, 6, 4]}\n";
+    Simulation sim(parse_scenario(text, "free_flight", {{"seed", std::to_string(seed)}}), 1);
+    int uav_contact_steps = 0;
+    while (sim.step_index() < sim.scenario().step_count()) {
+      sim.step();
+      if (sim.step_index() * sim.scenario().dt > 2.0) uav_contact_steps += sim.metrics().uav_contacts > 0;
+    }
+    EXPECT_GT(sim.metrics().order, 0.9);
+    EXPECT_EQ(uav_contact_steps, 0);
   }
 }
 
