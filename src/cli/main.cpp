@@ -5,8 +5,11 @@
 #include <CLI/CLI.hpp>
 
 #include <iostream>
+#include <string>
 
 #include "cli/commands.hpp"
+#include "starling/common/sanitizers.hpp"
+#include "starling/sweep/mpi_sweep.hpp"
 #include "starling/common/errors.hpp"
 
 namespace starling::cli {
@@ -17,10 +20,35 @@ void set_exit_code(int code) { g_exit_code = code; }
 int exit_code() { return g_exit_code; }
 }  // namespace starling::cli
 
+namespace {
+
+/// `starling --version`: the version and what this build can do, e.g.
+/// "0.1.0 (renderer: yes, mpi: no, sanitizer: none)". Tests read it to skip
+/// what the executable under test was built without.
+std::string build_description() {
+#if defined(STARLING_HAVE_RENDER)
+  const char* renderer = "yes";
+#else
+  const char* renderer = "no";
+#endif
+  const char* mpi = starling::sweep::mpi_available() ? "yes" : "no";
+#if defined(STARLING_UNDER_ASAN)
+  const char* sanitizer = "address";
+#elif defined(STARLING_UNDER_TSAN)
+  const char* sanitizer = "thread";
+#else
+  const char* sanitizer = "none";
+#endif
+  return std::string(STARLING_VERSION) + " (renderer: " + renderer + ", mpi: " + mpi + ", sanitizer: " + sanitizer +
+         ")";
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
   using namespace starling::cli;
   CLI::App app{"Starling: fixed-wing UAV swarm flocking simulator (starling-inspired and Olfati-Saber controllers)"};
-  app.set_version_flag("--version", std::string(STARLING_VERSION));
+  app.set_version_flag("--version", build_description());
   app.require_subcommand(1);
   add_run_command(app);
   add_render_command(app);

@@ -13,6 +13,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "starling/common/sanitizers.hpp"
 #include "starling/common/work_pool.hpp"
 #include "starling/metrics/metrics.hpp"
 #include "starling/sensing/perception.hpp"
@@ -39,12 +40,8 @@ struct Scratch {
 // at the end of a parallel_for and would report every read of its results.
 // Each thread then takes one contiguous block of UAVs, so what TSan checks is
 // the phases' own code: no two UAVs' tasks may touch the same data.
-#if defined(__SANITIZE_THREAD__)
+#if defined(STARLING_UNDER_TSAN)
 #define STARLING_STEP_ON_WORK_POOL 1
-#elif defined(__has_feature)
-#if __has_feature(thread_sanitizer)
-#define STARLING_STEP_ON_WORK_POOL 1
-#endif
 #endif
 
 /// The thread pool of one simulation and its per-thread scratch.

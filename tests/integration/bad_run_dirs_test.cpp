@@ -151,6 +151,7 @@ class BadRunDirs : public ::testing::TestWithParam<std::tuple<std::string, std::
 
 TEST_P(BadRunDirs, AreRefusedWithFileAndLineAndExitCode2) {
   const auto& [reader, index] = GetParam();
+  if (reader == "render" && !test::exe_renders()) GTEST_SKIP() << "the executable under test cannot render";
   const Case& c = cases()[index];
   const fs::path dir = scratch_dir();
   record_run(dir / "run");
@@ -170,6 +171,7 @@ class ExtraColumns : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(ExtraColumns, AreTolerated) {
   // A later format version may add columns at the end of any CSV file.
+  if (GetParam() == "render" && !test::exe_renders()) GTEST_SKIP() << "the executable under test cannot render";
   const fs::path dir = scratch_dir();
   record_run(dir / "run");
   for (const char* f : {"trajectory.csv", "leader.csv", "obstacles.csv", "metrics.csv"}) {

@@ -53,7 +53,9 @@ std::vector<std::string> run_args(const std::filesystem::path& out, std::vector<
   return a;
 }
 
-TEST(Frames, TwoSecondRunWritesEveryNthStepAsDecodablePng) {
+using Frames = test::RendererTest;  // skipped if the executable under test cannot render
+
+TEST_F(Frames, TwoSecondRunWritesEveryNthStepAsDecodablePng) {
   const auto dir = scratch_dir();
   const auto r = run_cli(run_args(dir / "run", {"--frames", (dir / "frames").string(), "--every", "8", "--size",
                                                 "320x180", "--watch-uav", "3"}));
@@ -64,7 +66,7 @@ TEST(Frames, TwoSecondRunWritesEveryNthStepAsDecodablePng) {
   EXPECT_FALSE(std::filesystem::exists(dir / "frames" / frame(11)));
 }
 
-TEST(Frames, RenderingDoesNotChangeTheRun) {
+TEST_F(Frames, RenderingDoesNotChangeTheRun) {
   const auto dir = scratch_dir();
   ASSERT_EQ(run_cli(run_args(dir / "plain", {})).exit_code, 0);
   const auto r = run_cli(run_args(dir / "drawn", {"--frames", (dir / "frames").string(), "--every", "5", "--size",
@@ -74,7 +76,7 @@ TEST(Frames, RenderingDoesNotChangeTheRun) {
     EXPECT_EQ(read_text(dir / "plain" / f), read_text(dir / "drawn" / f)) << f;
 }
 
-TEST(Frames, RenderCommandDrawsARecordedRun) {
+TEST_F(Frames, RenderCommandDrawsARecordedRun) {
   const auto dir = scratch_dir();
   ASSERT_EQ(run_cli(run_args(dir / "run", {"--set", "swarm.count=6"})).exit_code, 0);
   // 21 recorded samples (every 4th of 80 steps, plus t = 0); every 2nd -> 11 frames.
@@ -90,7 +92,7 @@ TEST(Frames, RenderCommandDrawsARecordedRun) {
     EXPECT_EQ(read_text(dir / "run" / "frames" / frame(i)), read_text(dir / "again" / frame(i))) << frame(i);
 }
 
-TEST(Frames, RenderRefusesADirectoryThatIsNotARun) {
+TEST_F(Frames, RenderRefusesADirectoryThatIsNotARun) {
   const auto dir = scratch_dir();
   const auto r = run_cli({"render", dir.string()});
   EXPECT_EQ(r.exit_code, 2) << r.output;
@@ -98,7 +100,7 @@ TEST(Frames, RenderRefusesADirectoryThatIsNotARun) {
   EXPECT_NE(r.output.find("summary.json: cannot read (is this a run directory"), std::string::npos) << r.output;
 }
 
-TEST(Frames, BadFrameOptionsAreRefusedBeforeTheRun) {
+TEST_F(Frames, BadFrameOptionsAreRefusedBeforeTheRun) {
   const auto dir = scratch_dir();
   auto r = run_cli(run_args(dir / "a", {"--frames", (dir / "f").string(), "--camera", "sideways"}));
   EXPECT_EQ(r.exit_code, 2);
@@ -113,7 +115,7 @@ TEST(Frames, BadFrameOptionsAreRefusedBeforeTheRun) {
   EXPECT_FALSE(std::filesystem::exists(dir / "f"));
 }
 
-TEST(Frames, ExistingFramesNeedForceAndAreThenReplaced) {
+TEST_F(Frames, ExistingFramesNeedForceAndAreThenReplaced) {
   const auto dir = scratch_dir();
   std::filesystem::create_directories(dir / "f");
   std::ofstream(dir / "f" / frame(99)) << "stale";
@@ -130,10 +132,10 @@ TEST(Frames, ExistingFramesNeedForceAndAreThenReplaced) {
   EXPECT_EQ(count_frames(dir / "f"), 3);  // steps 0, 40, 80; the stale frame is gone
 }
 
-TEST(Frames, VideoNeedsFfmpegAndOtherwiseKeepsTheFrames) {
+TEST_F(Frames, VideoNeedsFfmpegAndOtherwiseKeepsTheFrames) {
   const auto dir = scratch_dir();
   // An empty PATH hides any installed ffmpeg.
-  const std::string exe = std::string(STARLING_EXE);
+  const std::string exe = test::starling_exe();
   const std::string cmd = "PATH=/nonexistent '" + exe + "' run '" +
                           source_path("scenarios/dynamic_threat.yaml").string() + "' --out '" + (dir / "run").string() +
                           "' --quiet --set duration=1 --every 20 --size 64x64 --video '" + (dir / "v.mp4").string() +
@@ -161,7 +163,7 @@ std::string shell_output(const std::string& cmd) {
   return out;
 }
 
-TEST(Frames, VideoIsAnH264Mp4OfEveryFrameAtTheFrameSize) {
+TEST_F(Frames, VideoIsAnH264Mp4OfEveryFrameAtTheFrameSize) {
   if (std::system("command -v ffmpeg > /dev/null && command -v ffprobe > /dev/null") != 0) {
     // scripts/setup installs ffmpeg: in CI its absence is a failure, elsewhere a skip.
     if (std::getenv("CI")) FAIL() << "ffmpeg/ffprobe not installed (scripts/setup installs them)";

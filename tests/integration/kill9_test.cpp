@@ -34,10 +34,10 @@ pid_t spawn(const std::vector<std::string>& args) {
     const int null = open("/dev/null", O_WRONLY);
     dup2(null, STDOUT_FILENO);
     dup2(null, STDERR_FILENO);
-    std::vector<char*> argv{const_cast<char*>(STARLING_EXE)};
+    std::vector<char*> argv{const_cast<char*>(test::starling_exe())};
     for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
     argv.push_back(nullptr);
-    execv(STARLING_EXE, argv.data());
+    execv(test::starling_exe(), argv.data());
     _exit(127);
   }
   return pid;

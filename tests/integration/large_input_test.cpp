@@ -47,9 +47,7 @@ fs::path write_large_scenario(const fs::path& dir) {
 }
 
 TEST(LargeInputs, HundredThousandUavsAmongTenThousandObstaclesRunWithinBoundedMemory) {
-#if defined(__SANITIZE_ADDRESS__)
-  GTEST_SKIP() << "ASan's shadow memory and redzones make the resident size meaningless";
-#endif
+  if (test::exe_sanitized()) GTEST_SKIP() << "a sanitizer's shadow memory makes the resident size meaningless";
   const fs::path dir = scratch_dir("large");
   const fs::path scenario = write_large_scenario(dir);
   const auto r = run_cli({"run", scenario.string(), "--out", (dir / "out").string(), "--threads", "2"});

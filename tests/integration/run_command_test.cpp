@@ -156,7 +156,7 @@ TEST(RunCommand, SigtermLeavesConsistentIncompleteOutputs) {
   if (pid == 0) {
     const int devnull = open("/dev/null", O_WRONLY);
     dup2(devnull, 2);
-    execl(STARLING_EXE, STARLING_EXE, "run", scenario.c_str(), "--out", out.c_str(), "--quiet", "--threads", "1",
+    execl(test::starling_exe(), test::starling_exe(), "run", scenario.c_str(), "--out", out.c_str(), "--quiet", "--threads", "1",
           static_cast<char*>(nullptr));
     _exit(127);
   }

@@ -138,7 +138,7 @@ TEST(SweepCommand, KilledAndRestartedGivesTheSameFiles) {
   if (pid == 0) {
     const int null = open("/dev/null", O_WRONLY);
     dup2(null, STDERR_FILENO);
-    execl(STARLING_EXE, STARLING_EXE, "sweep", sweep.c_str(), "--out", resumed.c_str(), "--jobs", "1", "--no-plots",
+    execl(test::starling_exe(), test::starling_exe(), "sweep", sweep.c_str(), "--out", resumed.c_str(), "--jobs", "1", "--no-plots",
           static_cast<char*>(nullptr));
     _exit(127);
   }

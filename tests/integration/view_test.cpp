@@ -27,7 +27,9 @@ std::filesystem::path short_run(const std::filesystem::path& dir) {
   return dir;
 }
 
-TEST(View, WritesOneSelfContainedHtmlFile) {
+using View = test::RendererTest;  // skipped if the executable under test cannot render
+
+TEST_F(View, WritesOneSelfContainedHtmlFile) {
   const auto dir = scratch_dir();
   const auto run = short_run(dir / "run");
   const auto r = run_cli({"view", run.string()});
@@ -44,7 +46,7 @@ TEST(View, WritesOneSelfContainedHtmlFile) {
   EXPECT_FALSE(std::regex_search(html, std::regex(R"(<(script|link|img|iframe)[^>]*\s(src|href)=)")));
 }
 
-TEST(View, EveryThinsTheSamples) {
+TEST_F(View, EveryThinsTheSamples) {
   const auto dir = scratch_dir();
   const auto run = short_run(dir / "run");
   const auto out = dir / "thin.html";
@@ -56,7 +58,7 @@ TEST(View, EveryThinsTheSamples) {
   EXPECT_EQ(run_cli({"view", run.string(), "--every", "0"}).exit_code, 2);
 }
 
-TEST(View, AFiftyUavFortySecondRunMakesAFileUnderTenMegabytes) {
+TEST_F(View, AFiftyUavFortySecondRunMakesAFileUnderTenMegabytes) {
   const auto dir = scratch_dir();
   ASSERT_EQ(run_cli({"run", source_path("scenarios/dynamic_threat.yaml").string(), "--out", (dir / "run").string(),
                      "--quiet", "--threads", "2"})
@@ -69,7 +71,7 @@ TEST(View, AFiftyUavFortySecondRunMakesAFileUnderTenMegabytes) {
   EXPECT_LT(std::filesystem::file_size(out), 10u * 1000 * 1000);
 }
 
-TEST(View, RefusesABadRunDirectoryNamingTheFileAndLine) {
+TEST_F(View, RefusesABadRunDirectoryNamingTheFileAndLine) {
   const auto dir = scratch_dir();
   const auto run = short_run(dir / "run");
   {

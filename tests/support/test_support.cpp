@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <array>
 #include <cstdio>
+#include <cstdlib>
 #include <functional>
 #include <fstream>
 #include <sstream>
@@ -25,7 +26,7 @@ std::filesystem::path scratch_dir(const std::string& tag) {
     if (c == '/') c = '_';
   // One folder per build tree, so suites of two checkouts running at once do not collide.
   char build[17];
-  std::snprintf(build, sizeof build, "%016zx", std::hash<std::string>{}(STARLING_EXE));
+  std::snprintf(build, sizeof build, "%016zx", std::hash<std::string>{}(starling_exe()));
   auto dir = std::filesystem::temp_directory_path() / "starling-tests" / build / (name + tag);
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
@@ -56,8 +57,30 @@ std::vector<std::string> shipped_scenario_names() {
   return names;
 }
 
+const char* starling_exe() {
+  static const char* exe = [] {
+    const char* override_exe = std::getenv("STARLING_TEST_EXE");
+    return override_exe && *override_exe ? override_exe : STARLING_EXE;
+  }();
+  return exe;
+}
+
+namespace {
+const std::string& exe_version() {
+  static const std::string version = run_cli({"--version"}).output;
+  return version;
+}
+}  // namespace
+
+bool exe_renders() { return exe_version().find("renderer: yes") != std::string::npos; }
+bool exe_sanitized() { return exe_version().find("sanitizer: none") == std::string::npos; }
+
+void RendererTest::SetUp() {
+  if (!exe_renders()) GTEST_SKIP() << starling_exe() << " is built without the renderer";
+}
+
 CommandResult run_cli(const std::vector<std::string>& args) {
-  std::string cmd = std::string("'") + STARLING_EXE + "'";
+  std::string cmd = std::string("'") + starling_exe() + "'";
   for (const auto& a : args) {
     std::string q = "'";
     for (char c : a) q += c == '\'' ? std::string("'\\''") : std::string(1, c);

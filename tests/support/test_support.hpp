@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
 #include "starling/scenario/scenario.hpp"
@@ -31,8 +32,20 @@ struct CommandResult {
   int exit_code = -1;
   std::string output;  ///< stdout and stderr together
 };
+/// The starling executable under test: $STARLING_TEST_EXE if set (scripts/sanitize
+/// runs this suite against its ASan build that way), else the one of this build tree.
+const char* starling_exe();
+/// What the executable under test was built with, from `starling --version`.
+bool exe_renders();
+bool exe_sanitized();
 /// Runs the starling executable with these arguments (shell-quoted here).
 CommandResult run_cli(const std::vector<std::string>& args);
+
+/// Fixture of the tests that need the renderer in the executable under test.
+class RendererTest : public ::testing::Test {
+ protected:
+  void SetUp() override;
+};
 
 struct Csv {
   std::vector<std::string> header;
