@@ -26,6 +26,63 @@ Metrics compute_metrics(const MetricsInput& in, std::vector<double>& per_obstacl
 }
 
 Metrics compute_metrics(const MetricsInput& in, std::vector<double>& per_obstacle_clearance, MetricsScratch& scratch) {
+  place_obstacles(in, scratch);
+  clearances(in, scratch, 0, in.uavs.size(), scratch.all);
+  return finish_metrics(in, scratch.all, per_obstacle_clearance, scratch);
+}
+
+void place_obstacles(const MetricsInput& in, MetricsScratch& scratch) {
+  const std::size_t obstacle_count = in.obstacles.size();
+  scratch.centers.resize(obstacle_count);
+  scratch.half.resize(obstacle_count);
+  for (std::size_t k = 0; k < obstacle_count; ++k) {
+    scratch.centers[k] = in.obstacles[k].center_at(in.t);
+    scratch.half[k] = in.obstacles[k].half_extents();
+  }
+}
+
+void clearances(const MetricsInput& in, const MetricsScratch& placed, std::size_t begin, std::size_t end,
+                ClearanceBlock& out) {
+  const double inf = std::numeric_limits<double>::infinity();
+  const std::size_t obstacle_count = in.obstacles.size();
+  out.per_obstacle.assign(obstacle_count, inf);
+  out.min = inf;
+  out.virtual_zone_uavs = 0;
+  // Exact minima without evaluating every (UAV, obstacle) distance: outside
+  // an obstacle's bounding box, the distance to the box is a lower bound of
+  // the signed distance, so a pair whose bound cannot lower the obstacle's
+  // minimum, the block's minimum or this UAV's virtual-zone test is skipped.
+  const std::vector<Vec3>& centers = placed.centers;
+  const std::vector<Vec3>& half = placed.half;
+  for (std::size_t i = begin; i < end; ++i) {
+    const Vec3& p = in.uavs[i].position;
+    double nearest = inf;
+    for (std::size_t k = 0; k < obstacle_count; ++k) {
+      const double box2 = ((p - centers[k]).cwiseAbs() - half[k]).cwiseMax(0.0).squaredNorm();
+      if (box2 > 0.0) {
+        double needed = std::max(out.per_obstacle[k], out.min);
+        if (nearest >= in.virtual_zone_clearance) needed = std::max(needed, in.virtual_zone_clearance);
+        // Skip when the box distance exceeds `needed` (with slack for rounding): it cannot matter.
+        if (needed <= 0.0 || box2 > needed * needed * (1.0 + 1e-9)) continue;
+      }
+      const double d = in.obstacles[k].signed_distance_from(p, centers[k]);
+      out.per_obstacle[k] = std::min(out.per_obstacle[k], d);
+      nearest = std::min(nearest, d);
+      out.min = std::min(out.min, d);
+    }
+    if (nearest < in.virtual_zone_clearance) ++out.virtual_zone_uavs;
+  }
+}
+
+void merge_clearances(ClearanceBlock& into, const ClearanceBlock& block) {
+  for (std::size_t k = 0; k < into.per_obstacle.size(); ++k)
+    into.per_obstacle[k] = std::min(into.per_obstacle[k], block.per_obstacle[k]);
+  into.min = std::min(into.min, block.min);
+  into.virtual_zone_uavs += block.virtual_zone_uavs;
+}
+
+Metrics finish_metrics(const MetricsInput& in, const ClearanceBlock& all, std::vector<double>& per_obstacle_clearance,
+                       MetricsScratch& scratch) {
   Metrics m;
   m.t = in.t;
   const std::size_t n = in.uavs.size();
@@ -40,41 +97,9 @@ Metrics compute_metrics(const MetricsInput& in, std::vector<double>& per_obstacl
   m.order = order_parameter(velocities);
   m.tracking_error = (centroid - in.leader_position).norm();
   m.altitude_error = centroid.z() - in.leader_position.z();
-
-  const double inf = std::numeric_limits<double>::infinity();
-  per_obstacle_clearance.assign(in.obstacles.size(), inf);
-  m.min_obstacle_clearance = inf;
-  // Exact minima without evaluating every (UAV, obstacle) distance: outside
-  // an obstacle's bounding box, the distance to the box is a lower bound of
-  // the signed distance, so a pair whose bound cannot lower the obstacle's
-  // minimum, the global minimum or this UAV's virtual-zone test is skipped.
-  const std::size_t obstacle_count = in.obstacles.size();
-  std::vector<Vec3>& centers = scratch.centers;
-  std::vector<Vec3>& half = scratch.half;
-  centers.resize(obstacle_count);
-  half.resize(obstacle_count);
-  for (std::size_t k = 0; k < obstacle_count; ++k) {
-    centers[k] = in.obstacles[k].center_at(in.t);
-    half[k] = in.obstacles[k].half_extents();
-  }
-  for (std::size_t i = 0; i < n; ++i) {
-    const Vec3& p = in.uavs[i].position;
-    double nearest = inf;
-    for (std::size_t k = 0; k < obstacle_count; ++k) {
-      const double box2 = ((p - centers[k]).cwiseAbs() - half[k]).cwiseMax(0.0).squaredNorm();
-      if (box2 > 0.0) {
-        double needed = std::max(per_obstacle_clearance[k], m.min_obstacle_clearance);
-        if (nearest >= in.virtual_zone_clearance) needed = std::max(needed, in.virtual_zone_clearance);
-        // Skip when the box distance exceeds `needed` (with slack for rounding): it cannot matter.
-        if (needed <= 0.0 || box2 > needed * needed * (1.0 + 1e-9)) continue;
-      }
-      const double d = in.obstacles[k].signed_distance_from(p, centers[k]);
-      per_obstacle_clearance[k] = std::min(per_obstacle_clearance[k], d);
-      nearest = std::min(nearest, d);
-      m.min_obstacle_clearance = std::min(m.min_obstacle_clearance, d);
-    }
-    if (nearest < in.virtual_zone_clearance) ++m.virtual_zone_uavs;
-  }
+  per_obstacle_clearance.assign(all.per_obstacle.begin(), all.per_obstacle.end());
+  m.min_obstacle_clearance = all.min;
+  m.virtual_zone_uavs = all.virtual_zone_uavs;
   if (in.contacts) {
     const int touching = static_cast<int>(std::count(in.contacts->in_zone.begin(), in.contacts->in_zone.end(), 1));
     m.safety = 1.0 - static_cast<double>(touching) / static_cast<double>(n);

@@ -26,6 +26,8 @@ void NeighbourGrid::build(std::span<const Vec3> points) {
   std::sort(entries_.begin(), entries_.end(),
             [](const Entry& a, const Entry& b) { return a.key != b.key ? a.key < b.key : a.id < b.id; });
   sorted_.resize(entries_.size());
+  // At most one cell per point: room for that once, so no later build allocates.
+  if (cell_keys_.capacity() < points.size()) cell_keys_.reserve(points.size()), cell_start_.reserve(points.size() + 1);
   cell_keys_.clear();
   cell_start_.clear();
   for (std::size_t e = 0; e < entries_.size(); ++e) {
@@ -76,6 +78,10 @@ void NeighbourGrid::query(int i, double radius, std::vector<int>& out) const {
   // Each cell's entries are ascending ids: collect them as runs, then merge.
   thread_local std::vector<std::size_t> runs;
   thread_local std::vector<int> buffer;
+  if (buffer.capacity() < points_.size()) {  // the most a query can return, and the most cells it can scan
+    buffer.reserve(points_.size());
+    runs.reserve(std::size_t{(2 * reach + 1) * (2 * reach + 1) * (2 * reach + 1)} + 1);
+  }
   runs.assign(1, 0);
   for (std::int64_t dx = -reach; dx <= reach; ++dx) {
     const double gx = gap(p.x(), cx, dx);

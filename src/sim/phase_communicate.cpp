@@ -12,15 +12,14 @@ namespace starling::phase {
 void communicate(const Model& m, State& s, Workspace& w) {
   // Broadcasts of the state just reached (as each UAV believes it); they are
   // what every UAV decides from at the next step. The same neighbour query
-  // (true positions) gives the metrics' nearest-neighbour distances, so the
-  // grid is searched once per step.
-  w.grid.build(w.positions);
+  // (true positions) gives the metrics' nearest-neighbour distances, so
+  // neighbours are searched once per step.
+  const bool rebuild = w.neighbours.begin_step(w.positions);
   const std::int64_t k = s.step;
   RadioRound& round = s.round_at(k);
   round.step = k;
   round.sent = m.radio.sends_at(k);
   const bool ideal = m.radio.ideal();
-  const double range = m.scenario.radio.range;
   w.parallel.for_each(s.uavs.size(), [&](std::size_t i, Scratch&) {
     round.broadcasts[i] = {static_cast<int>(i), s.believed_q[i], s.believed_p[i], s.modes[i]};
     std::vector<int>& heard = round.heard[i];
@@ -29,7 +28,8 @@ void communicate(const Model& m, State& s, Workspace& w) {
       w.nearest[i] = std::numeric_limits<double>::infinity();
       return;
     }
-    w.grid.query(static_cast<int>(i), range, heard);
+    if (rebuild) w.neighbours.refill(i);
+    w.neighbours.query(i, heard);
     if (s.any_stopped) std::erase_if(heard, [&](int j) { return !s.flying[static_cast<std::size_t>(j)]; });
     double nearest2 = std::numeric_limits<double>::infinity();
     for (int j : heard)

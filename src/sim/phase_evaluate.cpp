@@ -7,6 +7,10 @@
 
 namespace starling::phase {
 
+namespace {
+constexpr std::size_t kClearanceBlock = 256;  // UAVs per block: one block up to 256 UAVs
+}  // namespace
+
 void evaluate(const Model& m, State& s, Workspace& w) {
   w.world.check_contacts(s.contacts);
   MetricsInput in;
@@ -33,7 +37,16 @@ void evaluate(const Model& m, State& s, Workspace& w) {
   in.contacts = &s.contacts;
   in.min_uav_distance = *std::min_element(w.nearest.begin(), w.nearest.end());
   in.virtual_zone_clearance = m.scenario.virtual_zone_clearance;
-  s.metrics = compute_metrics(in, s.obstacle_clearance, w.metrics);
+  // The clearances, the metrics' one O(UAVs x obstacles) part, in blocks of a
+  // fixed size on the pool; minima and counts are exact whatever the split.
+  place_obstacles(in, w.metrics);
+  const std::size_t n = in.uavs.size(), blocks = (n + kClearanceBlock - 1) / kClearanceBlock;
+  if (w.clearance_blocks.size() < blocks) w.clearance_blocks.resize(blocks);
+  w.parallel.for_each(blocks, [&](std::size_t b, Scratch&) {
+    clearances(in, w.metrics, b * kClearanceBlock, std::min(n, (b + 1) * kClearanceBlock), w.clearance_blocks[b]);
+  });
+  for (std::size_t b = 1; b < blocks; ++b) merge_clearances(w.clearance_blocks[0], w.clearance_blocks[b]);
+  s.metrics = finish_metrics(in, w.clearance_blocks[0], s.obstacle_clearance, w.metrics);
 }
 
 }  // namespace starling::phase

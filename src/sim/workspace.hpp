@@ -18,7 +18,7 @@
 #include "starling/metrics/metrics.hpp"
 #include "starling/sensing/perception.hpp"
 #include "starling/sim/model.hpp"
-#include "starling/sim/neighbour_grid.hpp"
+#include "starling/sim/neighbour_lists.hpp"
 #include "starling/world/collision_world.hpp"
 
 namespace starling {
@@ -78,7 +78,7 @@ struct Workspace {
 
   Parallel parallel;
   CollisionWorld world;
-  NeighbourGrid grid;
+  NeighbourLists neighbours;  ///< who is within radio range of whom (true positions)
   std::vector<Vec3> positions;  ///< m, per UAV: where the world places its body
   std::vector<UavState> next;
   std::vector<Mode> next_modes;
@@ -88,6 +88,7 @@ struct Workspace {
   std::vector<UavState> flying_uavs;  ///< metrics input once a UAV stopped
   std::vector<Mode> flying_modes;
   MetricsScratch metrics;
+  std::vector<ClearanceBlock> clearance_blocks;  ///< one per block of UAVs (phase evaluate)
 
   // For observers (the renderer, Python): the last scans. Not State: they only
   // show what sensing did, and are refilled at the next reading.

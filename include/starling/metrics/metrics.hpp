@@ -47,10 +47,31 @@ struct MetricsInput {
 /// for each obstacle, the smallest centre-to-surface distance of any UAV.
 Metrics compute_metrics(const MetricsInput& in, std::vector<double>& per_obstacle_clearance);
 
+/// The obstacle clearances of some of the UAVs: per obstacle and overall, the
+/// smallest signed centre-to-surface distance, and how many of these UAVs are
+/// within the virtual-zone clearance of a surface. Minima and counts do not
+/// depend on how the UAVs are split into blocks, so blocks can run in parallel.
+struct ClearanceBlock {
+  std::vector<double> per_obstacle;
+  double min = 0.0;
+  int virtual_zone_uavs = 0;
+};
+
 /// Buffers of compute_metrics, kept by the caller so a step allocates nothing.
 struct MetricsScratch {
   std::vector<Vec3> velocities, centers, half;
+  ClearanceBlock all;
 };
 Metrics compute_metrics(const MetricsInput& in, std::vector<double>& per_obstacle_clearance, MetricsScratch& scratch);
+
+/// compute_metrics in parts, for a caller that splits the UAVs into blocks:
+/// place_obstacles once, clearances(begin, end) per block (in any order, in
+/// parallel), merge_clearances into one, finish_metrics with the merged block.
+void place_obstacles(const MetricsInput& in, MetricsScratch& scratch);
+void clearances(const MetricsInput& in, const MetricsScratch& placed, std::size_t begin, std::size_t end,
+                ClearanceBlock& out);
+void merge_clearances(ClearanceBlock& into, const ClearanceBlock& block);
+Metrics finish_metrics(const MetricsInput& in, const ClearanceBlock& all, std::vector<double>& per_obstacle_clearance,
+                       MetricsScratch& scratch);
 
 }  // namespace starling

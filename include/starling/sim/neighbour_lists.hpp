@@ -1,0 +1,43 @@
+#pragma once
+// Verlet neighbour lists: who is within `radius` of whom, step after step,
+// without searching the grid at every step. Each point keeps the ids within
+// radius + skin found at the last build; while no point has moved more than
+// skin / 2 since then, every pair within `radius` is still in those lists,
+// so a query only filters its list by the exact distance. The result is the
+// same as NeighbourGrid::query's (same ids, ascending, same distance test),
+// so outputs do not depend on when the lists were rebuilt.
+
+#include <cstddef>
+#include <span>
+#include <vector>
+
+#include "starling/common/math.hpp"
+#include "starling/sim/neighbour_grid.hpp"
+
+namespace starling {
+
+class NeighbourLists {
+ public:
+  /// `room`: ids reserved per list up front, so steady steps do not allocate.
+  NeighbourLists(double radius, double skin, std::size_t count, std::size_t room);
+
+  /// Starts a step at these positions (index = id, the same count every step).
+  /// Returns true if the lists must be rebuilt: then refill(i) for every i,
+  /// in any order or in parallel, before any query.
+  bool begin_step(std::span<const Vec3> points);
+  /// Rebuilds point i's list (after begin_step returned true).
+  void refill(std::size_t i);
+  /// Ids j != i with |p_j - p_i| <= radius, ascending.
+  void query(std::size_t i, std::vector<int>& out) const;
+
+  double radius() const { return radius_; }
+
+ private:
+  double radius_, skin_;
+  NeighbourGrid grid_;
+  std::span<const Vec3> points_;
+  std::vector<Vec3> built_at_;  // positions at the last build; empty before the first
+  std::vector<std::vector<int>> lists_;
+};
+
+}  // namespace starling

@@ -1,0 +1,35 @@
+#include "starling/sim/neighbour_lists.hpp"
+
+#include <cassert>
+
+namespace starling {
+
+NeighbourLists::NeighbourLists(double radius, double skin, std::size_t count, std::size_t room)
+    : radius_(radius), skin_(skin), grid_(radius + skin), lists_(count) {
+  for (std::vector<int>& l : lists_) l.reserve(room);
+}
+
+bool NeighbourLists::begin_step(std::span<const Vec3> points) {
+  assert(points.size() == lists_.size());
+  points_ = points;
+  bool stale = built_at_.size() != points.size();
+  const double half = 0.5 * skin_ * (1.0 - 1e-9);  // below skin / 2: rounding cannot lose a pair at the edge
+  const double limit2 = half * half;
+  for (std::size_t i = 0; !stale && i < points.size(); ++i) stale = (points[i] - built_at_[i]).squaredNorm() > limit2;
+  if (!stale) return false;
+  built_at_.assign(points.begin(), points.end());
+  grid_.build(built_at_);
+  return true;
+}
+
+void NeighbourLists::refill(std::size_t i) { grid_.query(static_cast<int>(i), radius_ + skin_, lists_[i]); }
+
+void NeighbourLists::query(std::size_t i, std::vector<int>& out) const {
+  out.clear();
+  const Vec3& p = points_[i];
+  const double r2 = radius_ * radius_;
+  for (int j : lists_[i])
+    if ((points_[static_cast<std::size_t>(j)] - p).squaredNorm() <= r2) out.push_back(j);
+}
+
+}  // namespace starling

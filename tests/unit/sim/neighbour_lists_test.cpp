@@ -1,0 +1,55 @@
+#include "starling/sim/neighbour_lists.hpp"
+
+#include <gtest/gtest.h>
+
+#include "starling/common/rng.hpp"
+
+namespace starling {
+namespace {
+
+/// Points flying random headings at up to `speed` per step, some in pairs at
+/// exactly the query radius: the lists must answer as the grid does at every
+/// step, whether or not they were rebuilt.
+TEST(NeighbourLists, AnswerAsTheGridDoesAtEveryStepWhileThePointsMove) {
+  constexpr double radius = 15.0, skin = 2.0;
+  // Rebuilt once some point has moved skin / 2: at 0.02 per step only at the
+  // start (0.8 in 40 steps), every few steps at 0.4, every step at 3.
+  struct Case {
+    double speed;
+    int min_rebuilds, max_rebuilds;
+  };
+  for (const Case c : {Case{0.02, 1, 1}, Case{0.4, 6, 39}, Case{3.0, 40, 40}}) {
+    const double speed = c.speed;
+    SCOPED_TRACE(speed);
+    Rng rng(11, 3);
+    std::vector<Vec3> pts, vel;
+    for (int i = 0; i < 300; ++i) {
+      pts.emplace_back(rng.uniform(-40, 40), rng.uniform(-40, 40), rng.uniform(-10, 10));
+      vel.emplace_back(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-0.2, 0.2));
+    }
+    pts[1] = pts[0] + Vec3(radius, 0, 0);  // on the edge, and moving together
+    vel[1] = vel[0];
+    NeighbourLists lists(radius, skin, pts.size(), 8);
+    NeighbourGrid grid(radius);
+    std::vector<int> got, want;
+    int rebuilds = 0;
+    for (int step = 0; step < 40; ++step) {
+      for (std::size_t i = 0; i < pts.size(); ++i) pts[i] += speed * vel[i].normalized();
+      if (lists.begin_step(pts)) {
+        ++rebuilds;
+        for (std::size_t i = 0; i < pts.size(); ++i) lists.refill(i);
+      }
+      grid.build(pts);
+      for (std::size_t i = 0; i < pts.size(); ++i) {
+        lists.query(i, got);
+        grid.query(static_cast<int>(i), radius, want);
+        ASSERT_EQ(got, want) << "point " << i << " at step " << step;
+      }
+    }
+    EXPECT_GE(rebuilds, c.min_rebuilds);
+    EXPECT_LE(rebuilds, c.max_rebuilds);
+  }
+}
+
+}  // namespace
+}  // namespace starling
