@@ -21,6 +21,8 @@ void StarlingParams::apply_profile(std::string_view profile) {
   c_r_policy = RotationPolicy::nearest;
   window_margin_deg = 0.0;
   zone_reference = ZoneReference::surface;
+  interaction = Interaction::metric;
+  topological_neighbours = 7;
   if (profile == "literal") {
     geometry = PredictionGeometry::scope;
     prediction = PredictionVelocity::heading;
@@ -43,10 +45,12 @@ void StarlingParams::apply_profile(std::string_view profile) {
     c_r_latch = true;
     evasion_priority = false;
     if (profile == "safe") {
-      // docs/MODEL.md, "The safe profile": evasion outweighs the flock, and
-      // the turn to the tangent is commanded at the vehicle's turn limit.
+      // docs/MODEL.md, "The safe profile": evasion outweighs the flock, the
+      // turn to the tangent is commanded at the vehicle's turn limit, and
+      // the flock's pull is that of the 7 nearest, not of everyone in range.
       evasion_priority = true;
       c5 = 6.0;
+      interaction = Interaction::topological;
     }
   }
 }

@@ -8,8 +8,8 @@
 //   calibrated (profile C, the default): G2 geometry, velocity-form evasion with
 //              c5 = 2, evaders drop alignment, c_r latched per obstacle, and the
 //              relative-velocity collision cone (Decision 5);
-//   safe       calibrated, plus evasion_priority and c5 = 6 (docs/MODEL.md,
-//              "The safe profile").
+//   safe       calibrated, plus evasion_priority, c5 = 6 and the topological
+//              interaction (docs/MODEL.md, "The safe profile").
 //
 // Individual keys override the preset (the loader applies the profile first).
 // Default-constructed parameters equal the calibrated profile.
@@ -117,7 +117,7 @@ struct StarlingParams final : ControllerParams {
   bool evader_excludes_alignment = true;      ///< A12
   bool evasion_priority = false;              ///< safe profile: an evader keeps only the repulsion of the position term
   ZoneReference zone_reference = ZoneReference::surface;
-  Interaction interaction = Interaction::metric;  ///< no profile changes it
+  Interaction interaction = Interaction::metric;  ///< topological in the safe profile
   int topological_neighbours = 7;                 ///< k of the topological interaction
 
   std::string_view type() const override { return "starling"; }

@@ -142,19 +142,20 @@ TEST(StarlingController, EvasionSwitchesNavigationOffAndIsRecorded) {
   EXPECT_NEAR((t.f_neg - Vec3(-30, 0, 0)).norm(), 0.0, 1e-12);  // -c6 (q - q_L)
 }
 
-TEST(StarlingProfiles, SafeIsCalibratedWithEvasionPriorityAndTheTurnGain) {
+TEST(StarlingProfiles, SafeIsCalibratedWithEvasionPriorityTheTurnGainAndTopologicalInteraction) {
   StarlingParams calibrated, safe;
   safe.apply_profile("safe");
   EXPECT_TRUE(safe.evasion_priority);
   EXPECT_FALSE(calibrated.evasion_priority);
   EXPECT_DOUBLE_EQ(safe.c5, 6.0);
-  safe.evasion_priority = calibrated.evasion_priority;
-  safe.c5 = calibrated.c5;
+  EXPECT_EQ(safe.interaction, Interaction::topological);
+  EXPECT_EQ(calibrated.interaction, Interaction::metric);
   // Nothing else differs: compare every key through a scenario's resolved YAML.
   const char* base = "duration: 1\nleader: {start: [0, 0, 0], velocity: [6, 6, 4]}\n";
   const Scenario a = parse_scenario(std::string(base) + "controller: {type: starling}\n", "a");
   const Scenario b = parse_scenario(
-      std::string(base) + "controller: {type: starling, profile: safe, evasion_priority: false, c5: 2}\n", "a");
+      std::string(base) + "controller: {type: starling, profile: safe, evasion_priority: false, c5: 2, interaction: metric}\n",
+      "a");
   std::string ya = scenario_to_yaml(a), yb = scenario_to_yaml(b);
   yb.replace(yb.find("profile: safe"), 13, "profile: calibrated");
   EXPECT_EQ(ya, yb);
@@ -267,9 +268,9 @@ TEST(StarlingController, TopologicalInteractionAttractsAndAlignsToTheKNearestAnd
   EXPECT_EQ(tt.f_vel, tm.f_vel);
 }
 
-TEST(StarlingProfiles, InteractionIsMetricInEveryPresetAndItsKeysAreChecked) {
+TEST(StarlingProfiles, InteractionIsMetricInThePaperPresetsAndItsKeysAreChecked) {
   const std::string base = "duration: 1\nleader: {start: [0, 0, 0], velocity: [6, 6, 4]}\n";
-  for (const char* profile : {"calibrated", "literal", "safe"}) {
+  for (const char* profile : {"calibrated", "literal"}) {
     const Scenario s = parse_scenario(base + "controller: {type: starling, profile: " + profile + "}\n", "s");
     EXPECT_EQ(dynamic_cast<const StarlingParams&>(*s.controller.params).interaction, Interaction::metric);
   }
