@@ -1,5 +1,6 @@
 // Benchmarks of the simulation core: one full step at several swarm sizes,
-// and the phases that dominate it (neighbour search, sensing, contacts).
+// and the phases that dominate it (neighbour search, the topological set,
+// sensing, contacts, the metrics' clearances).
 // Swarms keep the paper's density as they grow: the initial box scales with
 // the cube root of the count.
 
@@ -8,9 +9,13 @@
 #include <cmath>
 #include <string>
 
+#include "starling/common/rng.hpp"
+#include "starling/control/topological_set.hpp"
+#include "starling/metrics/metrics.hpp"
 #include "starling/scenario/load_scenario.hpp"
 #include "starling/sensing/range_sensor.hpp"
 #include "starling/sim/neighbour_grid.hpp"
+#include "starling/sim/neighbour_lists.hpp"
 #include "starling/sim/simulation.hpp"
 
 namespace starling {
@@ -61,6 +66,58 @@ void BM_NeighbourGrid(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_NeighbourGrid)->Arg(50)->Arg(1000)->Arg(10000)->Unit(benchmark::kMillisecond);
+
+/// The radio's neighbour search as a step does it: Verlet lists (15 m + 15 %
+/// skin) over points that fly 0.25 m per step (10 m/s, dt = 0.025 s), so the
+/// lists are rebuilt about every fourth step; the time is per step.
+void BM_NeighbourLists(benchmark::State& state) {
+  const Scenario s = paper_scene(static_cast<int>(state.range(0)));
+  Simulation sim(s, 1);
+  std::vector<Vec3> points, heading;
+  for (const UavState& u : sim.uavs()) {
+    points.push_back(u.position);
+    heading.push_back(Vec3(std::cos(u.psi), std::sin(u.psi), 0.0));
+  }
+  NeighbourLists lists(15.0, 2.25, points.size(), 256);
+  std::vector<int> out;
+  for (auto _ : state) {
+    for (std::size_t i = 0; i < points.size(); ++i) points[i] += 0.25 * heading[i];
+    if (lists.begin_step(points))
+      for (std::size_t i = 0; i < points.size(); ++i) lists.refill(i);
+    for (std::size_t i = 0; i < points.size(); ++i) lists.query(i, out);
+    benchmark::DoNotOptimize(out.data());
+  }
+}
+BENCHMARK(BM_NeighbourLists)->Arg(50)->Arg(1000)->Arg(10000)->Unit(benchmark::kMillisecond);
+
+/// The topological set (7 nearest) of one UAV among `n` received broadcasts within 15 m.
+void BM_TopologicalSet(benchmark::State& state) {
+  Rng rng(5, 1);
+  std::vector<NeighbourBroadcast> inbox;
+  for (int j = 0; j < state.range(0); ++j)
+    inbox.push_back({j + 1, Vec3(rng.uniform(-8, 8), rng.uniform(-8, 8), rng.uniform(-8, 8)), Vec3(8, 0, 0),
+                     Mode::collective});
+  TopologicalBuffer buffer;
+  for (auto _ : state) benchmark::DoNotOptimize(nearest_neighbours(Vec3::Zero(), inbox, 15.0, 7, buffer).data());
+}
+BENCHMARK(BM_TopologicalSet)->Arg(30)->Arg(100)->Arg(300)->Unit(benchmark::kMicrosecond);
+
+/// The metrics' obstacle clearances of murmuration's 10,000 UAVs among its 240 cylinders, one block.
+void BM_Clearances(benchmark::State& state) {
+  const Scenario s = load_scenario(std::string(STARLING_SOURCE_DIR) + "/scenarios/murmuration.yaml");
+  Simulation sim(s, 1);
+  MetricsInput in;
+  in.uavs = sim.uavs();
+  in.obstacles = s.obstacles;
+  MetricsScratch scratch;
+  ClearanceBlock block;
+  place_obstacles(in, scratch);
+  for (auto _ : state) {
+    clearances(in, scratch, 0, in.uavs.size(), block);
+    benchmark::DoNotOptimize(block.min);
+  }
+}
+BENCHMARK(BM_Clearances)->Unit(benchmark::kMillisecond);
 
 /// One full ray fan (36 x 5) of a UAV 5 m from a cylinder's surface.
 void BM_RayFan(benchmark::State& state) {

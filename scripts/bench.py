@@ -2,16 +2,19 @@
 """Measures the performance targets of docs/PERFORMANCE.md with the real CLI and
 writes bench/results.json. Standard library only.
 
-  python3 scripts/bench.py [--exe build/src/cli/starling] [--repeats 5] [--murmuration-seconds 5]
-                           [--murmuration-repeats 3] [--plot PNG]
+  python3 scripts/bench.py [--exe build/src/cli/starling] [--repeats 5] [--murmuration-repeats 3]
+                           [--murmuration-seconds S] [--curve-max 100000] [--plot PNG]
 
-Targets:
-  1. scenarios/obstacle_dense.yaml, whole run with recording: wall time, median of N.
-  2. scenarios/murmuration.yaml with 2 threads: real-time factor (median) and peak memory.
-  3. cost per UAV-step from 100 to 10,000 UAVs at the same density (murmuration's
-     initial density, box scaled with the cube root of the count); the curve is
-     plotted to docs/img/performance_cost_curve.png.
-  4. 1 vs 2 threads on target 2: speed-up of the medians, and byte-identical outputs.
+Targets (docs/PERFORMANCE.md):
+  1. Rays nearly free: scenarios/obstacle_dense.yaml on 1 thread with ray-cast sensing against
+     the same with --sensor oracle, runs interleaved; medians, real-time factors and their ratio.
+  2. The step itself: the oracle run's real-time factor (from 1).
+  3. scenarios/murmuration.yaml (topological interaction) over its full duration on 2 threads:
+     real-time factor, peak memory, mean order and UAV contacts; and the cost per UAV-step from
+     100 to 100,000 UAVs at murmuration's initial density, metric and topological, plotted to
+     docs/img/performance_cost_curve.png.
+  4. Two cores: 2 threads against 1 on murmuration and on obstacle_dense, byte-identical outputs.
+  5. Realism switched on: obstacle_dense with --conditions realistic against ideal, 1 thread.
 Each run's wall time is the run's own (timing.json), so process start-up is excluded.
 """
 import argparse
@@ -61,8 +64,10 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--exe", default=os.path.join(ROOT, "build/src/cli/starling"))
     ap.add_argument("--repeats", type=int, default=5)
-    ap.add_argument("--murmuration-seconds", type=float, default=5.0, help="simulated seconds of the 10,000-UAV runs")
-    ap.add_argument("--murmuration-repeats", type=int, default=3, help="runs per thread count of target 2 (medians)")
+    ap.add_argument("--murmuration-seconds", type=float, default=0.0,
+                    help="simulated seconds of the 10,000-UAV runs (default: the scenario's own, 20 s)")
+    ap.add_argument("--murmuration-repeats", type=int, default=3, help="runs per thread count of murmuration (medians)")
+    ap.add_argument("--curve-max", type=int, default=100000, help="largest swarm of the cost curve")
     ap.add_argument("--out", default=os.path.join(ROOT, "bench/results.json"))
     ap.add_argument("--plot", default=os.path.join(ROOT, "docs/img/performance_cost_curve.png"),
                     help="PNG of the cost curve (gnuplot); empty to skip")
@@ -74,61 +79,81 @@ def main():
                "commit": subprocess.run(["git", "-C", ROOT, "rev-parse", "--short", "HEAD"], capture_output=True,
                                         text=True).stdout.strip()}
 
-    # 1. The paper scenario, whole run with recording, single thread and 2 threads.
-    for threads in (1, 2):
-        walls = []
-        for k in range(args.repeats):
-            timing, summary, _ = run(args.exe, scen("obstacle_dense"), os.path.join(work, f"t1_{threads}_{k}"), threads=threads)
-            walls.append(timing["wall_seconds"])
-        steps = summary["steps"]
+    def interleaved(variants, repeats):
+        """Runs every (name, scenario, sets, threads) variant `repeats` times, interleaved so a
+        change of the machine's load hits all alike; returns name -> list of (wall, summary, peak, out)."""
+        runs = {name: [] for name, *_ in variants}
+        for k in range(repeats):
+            for name, scenario, sets, threads in variants:
+                out = os.path.join(work, f"{name}_{k}")
+                timing, summary, peak = run(args.exe, scenario, out, sets, threads)
+                runs[name].append((timing["wall_seconds"], summary, peak, out))
+                print(f"{name} run {k + 1}: {timing['wall_seconds']:.3f} s, "
+                      f"{summary['simulated_seconds'] / timing['wall_seconds']:.2f}x real time", file=sys.stderr)
+        return runs
+
+    def same_outputs(a, b):
+        return all(filecmp.cmp(os.path.join(a, f), os.path.join(b, f), shallow=False)
+                   for f in ("trajectory.csv", "metrics.csv", "obstacles.csv", "leader.csv", "summary.json"))
+
+    def stats(name, runs):
+        walls = [r[0] for r in runs]
+        summary = runs[0][1]
         med = statistics.median(walls)
-        results[f"target1_obstacle_dense_threads{threads}"] = {
-            "wall_seconds_median": med, "wall_seconds_min": min(walls), "wall_seconds_max": max(walls),
-            "runs": len(walls), "steps_per_second": steps / med, "real_time_factor": summary["simulated_seconds"] / med,
-            "uav_steps_per_second": steps * summary["uav_count"] / med, "target_wall_seconds": 0.040}
-        print(f"target 1 ({threads} thread(s)): median {med:.3f} s for 40 s simulated "
-              f"({summary['simulated_seconds'] / med:.0f}x real time)", file=sys.stderr)
+        return {"wall_seconds_median": med, "wall_seconds_min": min(walls), "wall_seconds_max": max(walls),
+                "runs": len(walls), "simulated_seconds": summary["simulated_seconds"],
+                "real_time_factor": summary["simulated_seconds"] / med,
+                "uav_steps_per_second": summary["steps"] * summary["uav_count"] / med,
+                "peak_rss_mib": max(r[2] for r in runs) / 1024}
 
-    # 2 and 4. murmuration with 1 and 2 threads, interleaved so that a change in
-    # the machine's load hits both alike; medians; outputs must be identical.
-    mur = {1: [], 2: []}
-    for k in range(args.murmuration_repeats):
-        for threads in (1, 2):
-            out = os.path.join(work, f"mur_{threads}_{k}")
-            timing, summary, peak = run(args.exe, scen("murmuration"), out, [f"duration={args.murmuration_seconds}"],
-                                        threads)
-            mur[threads].append((timing["wall_seconds"], summary, peak, out))
-            print(f"murmuration ({threads} thread(s), run {k + 1}): {timing['real_time_factor']:.3f}x real time, "
-                  f"peak RSS {peak / 1024:.0f} MiB", file=sys.stderr)
-    wall = {t: statistics.median(r[0] for r in runs) for t, runs in mur.items()}
-    s2 = mur[2][0][1]
-    peak2 = max(r[2] for r in mur[2])
-    out1, out2 = mur[1][0][3], mur[2][0][3]
-    identical = all(filecmp.cmp(os.path.join(out1, f), os.path.join(out2, f), shallow=False)
-                    for f in ("trajectory.csv", "metrics.csv", "obstacles.csv", "leader.csv", "summary.json"))
-    steps2 = s2["steps"]
-    results["target2_murmuration_threads2"] = {
-        "simulated_seconds": s2["simulated_seconds"], "runs": len(mur[2]), "wall_seconds_median": wall[2],
-        "wall_seconds_min": min(r[0] for r in mur[2]), "wall_seconds_max": max(r[0] for r in mur[2]),
-        "real_time_factor": s2["simulated_seconds"] / wall[2], "steps_per_second": steps2 / wall[2],
-        "uav_steps_per_second": steps2 * s2["uav_count"] / wall[2], "peak_rss_mib": peak2 / 1024,
-        "target_real_time_factor": 2.0, "target_peak_rss_mib": 1024}
-    results["target4_threads"] = {"speedup_2_over_1": wall[1] / wall[2], "wall_seconds_median_1": wall[1],
-                                  "wall_seconds_median_2": wall[2],
-                                  "outputs_identical": identical, "target_speedup": 1.7}
+    # 1, 2, 4 and 5 on the paper scenario.
+    dense = scen("obstacle_dense")
+    od = interleaved([("dense_raycast_1", dense, ["sensor.type=raycast"], 1),
+                      ("dense_oracle_1", dense, ["sensor.type=oracle"], 1),
+                      ("dense_raycast_2", dense, ["sensor.type=raycast"], 2),
+                      ("dense_realistic_1", dense, ["sensor.type=raycast", "conditions=realistic"], 1)], args.repeats)
+    st = {name: stats(name, runs) for name, runs in od.items()}
+    results["obstacle_dense"] = st
+    results["target1_rays"] = {
+        "raycast_real_time_factor": st["dense_raycast_1"]["real_time_factor"],
+        "ratio_raycast_over_oracle": st["dense_raycast_1"]["wall_seconds_median"] / st["dense_oracle_1"]["wall_seconds_median"],
+        "target_real_time_factor": 100, "target_ratio": 1.5}
+    results["target2_step"] = {"oracle_real_time_factor": st["dense_oracle_1"]["real_time_factor"],
+                               "target_real_time_factor": 300}
+    results["target5_realistic"] = {
+        "ratio_realistic_over_ideal": st["dense_realistic_1"]["wall_seconds_median"] / st["dense_raycast_1"]["wall_seconds_median"],
+        "target_ratio": 1.3}
 
-    # 3. Cost per UAV-step over n at murmuration's density.
-    curve = []
-    for n in (100, 300, 1000, 3000, 10000):
-        out = os.path.join(work, f"scale_{n}")
-        timing, summary, _ = run(args.exe, scen("murmuration"), out, scaled_box(n) + ["duration=2"], threads=1)
-        cost = timing["wall_seconds"] / (summary["steps"] * n)
-        curve.append({"uavs": n, "wall_seconds": timing["wall_seconds"], "seconds_per_uav_step": cost})
-        print(f"n = {n}: {cost * 1e6:.2f} us per UAV-step", file=sys.stderr)
-    by_n = {c["uavs"]: c for c in curve}
-    results["target3_scaling"] = {"curve": curve,
-                                  "ratio_time_10000_over_1000": by_n[10000]["wall_seconds"] / by_n[1000]["wall_seconds"],
-                                  "target_ratio": 12}
+    # 3 and 4 on murmuration, full duration unless told otherwise.
+    sets = [f"duration={args.murmuration_seconds}"] if args.murmuration_seconds else []
+    mur = interleaved([("murmuration_1", scen("murmuration"), sets, 1), ("murmuration_2", scen("murmuration"), sets, 2)],
+                      args.murmuration_repeats)
+    m1, m2 = stats("murmuration_1", mur["murmuration_1"]), stats("murmuration_2", mur["murmuration_2"])
+    s2 = mur["murmuration_2"][0][1]
+    m2.update({"order_mean": s2["order"]["mean"], "uav_contacts_max": s2["uav_contacts"]["max"],
+               "safety_min": s2["safety"]["min"], "target_real_time_factor": 1.0, "target_peak_rss_mib": 1024,
+               "target_order_mean": 0.9})
+    results["target3_murmuration_threads2"] = m2
+    results["target4_threads"] = {
+        "murmuration_speedup": m1["wall_seconds_median"] / m2["wall_seconds_median"],
+        "obstacle_dense_speedup": st["dense_raycast_1"]["wall_seconds_median"] / st["dense_raycast_2"]["wall_seconds_median"],
+        "outputs_identical": same_outputs(mur["murmuration_1"][0][3], mur["murmuration_2"][0][3])
+        and same_outputs(od["dense_raycast_1"][0][3], od["dense_raycast_2"][0][3]),
+        "target_speedup": 1.8}
+
+    # 3. Cost per UAV-step over n at murmuration's density, both interaction modes.
+    curve = {"metric": [], "topological": []}
+    for n in [n for n in (100, 300, 1000, 3000, 10000, 30000, 100000) if n <= args.curve_max]:
+        for mode in curve:
+            out = os.path.join(work, f"scale_{mode}_{n}")
+            timing, summary, peak = run(args.exe, scen("murmuration"), out,
+                                        scaled_box(n) + ["duration=2", f"controller.interaction={mode}"], threads=1)
+            cost = timing["wall_seconds"] / (summary["steps"] * n)
+            curve[mode].append({"uavs": n, "wall_seconds": timing["wall_seconds"], "seconds_per_uav_step": cost,
+                                "peak_rss_mib": peak / 1024})
+            print(f"n = {n}, {mode}: {cost * 1e6:.2f} us per UAV-step", file=sys.stderr)
+            shutil.rmtree(out)
+    results["cost_curve"] = curve
     os.makedirs(os.path.dirname(args.out), exist_ok=True)
     tmp = args.out + ".partial"
     with open(tmp, "w") as f:
@@ -145,7 +170,8 @@ def plot_cost_curve(curve, path, commit):
     if shutil.which("gnuplot") is None:
         print("bench: gnuplot not found, cost curve not plotted", file=sys.stderr)
         return
-    data = "".join(f"{c['uavs']} {c['seconds_per_uav_step'] * 1e6}\n" for c in curve)
+    blocks = "".join("".join(f"{c['uavs']} {c['seconds_per_uav_step'] * 1e6}\n" for c in curve[mode]) + "e\n"
+                     for mode in ("metric", "topological"))
     script = f"""set terminal pngcairo size 720,420 font ",10"
 set output "{path}.partial"
 set logscale xy
@@ -153,10 +179,10 @@ set grid
 set xlabel "UAVs (murmuration density, 2 s simulated, 1 thread)"
 set ylabel "wall time per UAV-step (us)"
 set title "Cost per UAV-step over swarm size (commit {commit})"
-set key off
-plot "-" using 1:2 with linespoints lw 2 pt 7
-{data}e
-"""
+set key top left
+plot "-" using 1:2 with linespoints lw 2 pt 7 title "metric (every neighbour within R)", \\
+     "-" using 1:2 with linespoints lw 2 pt 5 title "topological (7 nearest)"
+{blocks}"""
     subprocess.run(["gnuplot"], input=script, text=True, check=True)
     os.replace(path + ".partial", path)
     print(f"bench: wrote {path}", file=sys.stderr)
