@@ -15,11 +15,16 @@ draws, from its own seeded stream:
   - 0.25, 0.5 or 1 obstacle per 20 m of path (density), placed along the path within
     +-30 m of it, at least 15 m of path from the start: cylinders of radius 2-20 m (tall or
     short), spheres of radius 2-12 m and boxes of 4-30 m edges at the path's altitude; a
-    fifth of them move (back and forth or at constant velocity, 2-10 m/s).
+    fifth of them move (back and forth or at constant velocity, 2-10 m/s);
+  - with --urban F, a fraction F of the scenes is urban (drawn from a stream of its own, so
+    the other scenes are those of --urban 0): a ground plane 15 m below the leader's lowest
+    point, and half of the obstacles OBJ buildings from assets/buildings/ standing on it
+    (scale 0.6-1.5, any yaw, never moving).
 The leader-path checks flag, and `report` lists apart, scenes whose leader itself makes
 safety impossible: the leader ends the run within 1 m of an obstacle surface (the swarm
 converges on a point it may not enter), or passes, outside both, between two obstacle surfaces
-whose distances from it add up to less than 2 m (a gap narrower than two UAV bodies).
+whose distances from it add up to less than 2 m (a gap narrower than two UAV bodies). A
+building's distance is taken to its bounding box, so these checks are conservative there.
 
 `report` prints a Markdown summary per (controller, profile): scenes fully safe (min safety
 1), the rule-of-three 95 % upper bound on the unsafe fraction when none failed, UAV-UAV
@@ -29,11 +34,20 @@ contacts, and the unsafe scenes with what they contain. Python 3 standard librar
 import argparse
 import csv
 import math
+import os
 import pathlib
 import random
 import sys
 
 SAMPLE_DT = 0.1  # s, leader-path sampling for placement and checks
+ROOT = pathlib.Path(__file__).resolve().parent.parent
+BUILDINGS = ROOT / "assets" / "buildings"
+
+
+def obj_bounds(path):
+    """(min, max) corners of an OBJ file's vertices."""
+    vs = [tuple(float(x) for x in line.split()[1:4]) for line in open(path) if line.startswith("v ")]
+    return tuple(min(v[k] for v in vs) for k in range(3)), tuple(max(v[k] for v in vs) for k in range(3))
 
 
 def leader_path(rng):
@@ -71,6 +85,8 @@ def integrate(velocity, duration):
 
 def centre_at(o, t):
     """Obstacle centre (x, y, h) at time t for the motions the generator writes."""
+    if "position" in o:  # a building: its mesh origin, never moving
+        return list(o["position"])
     c = list(o["center"]) + ([0.0] if len(o["center"]) == 2 else [])
     m = o.get("motion")
     if not m:
@@ -95,6 +111,15 @@ def surface_distance(o, p, t):
         return max(radial, vertical) if radial < 0 or vertical < 0 else math.hypot(max(radial, 0), max(vertical, 0))
     if o["shape"] == "sphere":
         return math.dist(p, c) - o["radius"]
+    if o["shape"] == "mesh":  # the bounding box, in the building's frame
+        lo, hi = o["_bounds"]
+        yaw, sc = o.get("yaw", 0.0), o.get("scale", 1.0)
+        dx, dy, dz = p[0] - c[0], p[1] - c[1], p[2] - c[2]
+        lx, ly = math.cos(yaw) * dx + math.sin(yaw) * dy, -math.sin(yaw) * dx + math.cos(yaw) * dy
+        q, mid, half = (lx / sc, ly / sc, dz / sc), [0.5 * (lo[k] + hi[k]) for k in range(3)], [0.5 * (hi[k] - lo[k]) for k in range(3)]
+        d = [abs(q[k] - mid[k]) - half[k] for k in range(3)]
+        outside = math.sqrt(sum(max(x, 0) ** 2 for x in d))
+        return sc * (outside if outside > 0 else max(d))
     d = [abs(p[k] - c[k]) - 0.5 * o["size"][k] for k in range(3)]
     outside = math.sqrt(sum(max(x, 0) ** 2 for x in d))
     return outside if outside > 0 else max(d)
@@ -136,9 +161,23 @@ def make_obstacle(rng, p, direction, box_hi):
     return o, reach
 
 
+def make_building(rng, p, direction, ground, files):
+    """One OBJ building standing on the ground near path point p."""
+    side = (-direction[1], direction[0])
+    lateral = rng.uniform(-30, 30)
+    name = rng.choice(sorted(files))
+    scale, yaw = round(rng.uniform(0.6, 1.5), 3), round(rng.uniform(0, 2 * math.pi), 4)
+    o = {"shape": "mesh", "file": files[name][0],
+         "position": [round(p[0] + lateral * side[0], 2), round(p[1] + lateral * side[1], 2), ground],
+         "yaw": yaw, "scale": scale, "_bounds": files[name][1]}
+    lo, hi = files[name][1]
+    reach = scale * max(math.hypot(x, y) for x in (lo[0], hi[0]) for y in (lo[1], hi[1]))
+    return o, reach
+
+
 def clear_of_start(o, reach, box_hi):
     """The loader refuses obstacles over the initial box; keep a wide berth (and of moving paths)."""
-    c = o["center"]
+    c = o["center"] if "center" in o else o["position"]
     span = 0.0
     m = o.get("motion")
     if m:
@@ -170,8 +209,11 @@ def leader_checks(obstacles, path, duration):
     return ends, pinched
 
 
-def generate_scene(index, seed):
+def generate_scene(index, seed, urban_fraction=0.0, scene_dir=None):
     rng = random.Random(seed * 1_000_003 + index)
+    # Urban draws come from a stream of their own: --urban 0 gives the scenes it always gave.
+    city = random.Random(seed * 1_000_003 + index + 0x5EED_0000)
+    urban = city.random() < urban_fraction
     count = int(round(math.exp(rng.uniform(math.log(10), math.log(200)))))
     box = round(10.0 * (count / 50.0) ** (1.0 / 3.0), 2)
     duration = round(rng.uniform(40, 60), 1)
@@ -180,6 +222,11 @@ def generate_scene(index, seed):
     density = rng.choice([0.25, 0.5, 1.0])
     length = sum(math.dist(path[i], path[i + 1]) for i in range(len(path) - 1))
     wanted = max(1, int(round(density * length / 20.0)))
+    ground, files = None, {}
+    if urban:
+        ground = round(min(p[2] for p in path) - 15.0, 2)
+        rel = lambda f: os.path.relpath(f, scene_dir).replace(os.sep, "/")
+        files = {f.stem: (rel(f), obj_bounds(f)) for f in BUILDINGS.glob("*.obj")}
     obstacles, attempts = [], 0
     while len(obstacles) < wanted and attempts < 50 * wanted:
         attempts += 1
@@ -190,7 +237,10 @@ def generate_scene(index, seed):
         n = math.hypot(*d)
         if n < 1e-9:
             continue
-        o, reach = make_obstacle(rng, path[i], (d[0] / n, d[1] / n), box)
+        if urban and city.random() < 0.5:
+            o, reach = make_building(city, path[i], (d[0] / n, d[1] / n), ground, files)
+        else:
+            o, reach = make_obstacle(rng, path[i], (d[0] / n, d[1] / n), box)
         if clear_of_start(o, reach, box):
             obstacles.append(o)
     ends, pinched = leader_checks(obstacles, path, duration)
@@ -203,16 +253,19 @@ def generate_scene(index, seed):
         f"  count: {count}",
         f"  init: {{x: [0, {box}], y: [0, {box}], h: [0, {box}]}}",
         "sensor: {type: raycast}",
+    ] + ([f"ground: {{height: {ground}}}"] if urban else []) + [
         "leader:",
         "  start: [0, 0, 0]",
         f"  velocity: {yaml_value(exprs)}",
         "obstacles:",
     ]
-    lines += [f"  - {yaml_value(o)}" for o in obstacles]
+    written = lambda o: {k: v for k, v in o.items() if not k.startswith("_")}
+    lines += [f"  - {yaml_value(written(o))}" for o in obstacles]
     moving = sum(1 for o in obstacles if "motion" in o)
-    shapes = {s: sum(1 for o in obstacles if o["shape"] == s) for s in ("cylinder", "sphere", "box")}
+    shapes = {s: sum(1 for o in obstacles if o["shape"] == s) for s in ("cylinder", "sphere", "box", "mesh")}
     row = {"scene": f"scene_{index:03d}", "uavs": count, "duration": duration, "leader_path": kind,
            "density": density, "obstacles": len(obstacles), "moving": moving, **shapes,
+           "ground": "" if ground is None else ground,
            "leader_ends_at_obstacle": int(ends), "leader_pinched_gap": int(pinched)}
     return "\n".join(lines) + "\n", row
 
@@ -222,7 +275,7 @@ def generate(args):
     out.mkdir(parents=True, exist_ok=True)
     rows = []
     for k in range(args.count):
-        text, row = generate_scene(k, args.seed)
+        text, row = generate_scene(k, args.seed, args.urban, out.resolve())
         (out / f"{row['scene']}.yaml").write_text(text)
         rows.append(row)
     with open(out / "scenes.csv", "w", newline="") as f:
@@ -230,7 +283,8 @@ def generate(args):
         w.writeheader()
         w.writerows(rows)
     bases = "\n".join(f"  - {r['scene']}.yaml" for r in rows)
-    head = f"# Generated by scripts/random_scenes.py --count {args.count} --seed {args.seed}.\nbase:\n{bases}\nseeds: 1\n"
+    urban = f" --urban {args.urban}" if args.urban else ""
+    head = f"# Generated by scripts/random_scenes.py --count {args.count} --seed {args.seed}{urban}.\nbase:\n{bases}\nseeds: 1\n"
     (out / "sweep_safe.yaml").write_text(head + "controllers: [starling, olfati_saber]\nset:\n  controller.profile: safe\n")
     (out / "sweep_calibrated.yaml").write_text(head + "controllers: [starling]\nset:\n  controller.profile: calibrated\n")
     print(f"{args.count} scenes in {out}; catalogue {out / 'scenes.csv'}; sweeps sweep_safe.yaml, sweep_calibrated.yaml")
@@ -295,6 +349,7 @@ def main():
     g.add_argument("--count", type=int, default=200)
     g.add_argument("--seed", type=int, default=1)
     g.add_argument("--out", required=True)
+    g.add_argument("--urban", type=float, default=0.0, help="fraction of urban scenes: ground and OBJ buildings")
     r = sub.add_parser("report", help="summarise the sweeps' runs.csv over the scenes")
     r.add_argument("scenes", help="the directory `generate` wrote")
     r.add_argument("runs", nargs="+", help="runs.csv of each sweep (its directory name labels the profile)")
