@@ -3,7 +3,9 @@
 writes bench/results.json. Standard library only.
 
   python3 scripts/bench.py [--exe build/src/cli/starling] [--repeats 5] [--murmuration-repeats 3]
-                           [--murmuration-seconds S] [--curve-max 100000] [--plot PNG]
+                           [--murmuration-seconds S] [--curve-max 100000] [--plot PNG] [--doc MD]
+
+It also rewrites the table between the bench markers of docs/PERFORMANCE.md.
 
 Targets (docs/PERFORMANCE.md):
   1. Rays nearly free: scenarios/obstacle_dense.yaml on 1 thread with ray-cast sensing against
@@ -71,6 +73,8 @@ def main():
     ap.add_argument("--out", default=os.path.join(ROOT, "bench/results.json"))
     ap.add_argument("--plot", default=os.path.join(ROOT, "docs/img/performance_cost_curve.png"),
                     help="PNG of the cost curve (gnuplot); empty to skip")
+    ap.add_argument("--doc", default=os.path.join(ROOT, "docs/PERFORMANCE.md"),
+                    help="Markdown file whose block between the bench markers is replaced by the results table; empty to skip")
     args = ap.parse_args()
     work = tempfile.mkdtemp(prefix="starling-bench-")
     scen = lambda name: os.path.join(ROOT, "scenarios", name + ".yaml")
@@ -163,6 +167,65 @@ def main():
     print(f"bench: wrote {args.out}", file=sys.stderr)
     if args.plot:
         plot_cost_curve(curve, args.plot, results["commit"])
+    if args.doc:
+        write_table(results, args.doc)
+
+
+BEGIN, END = "<!-- bench.py: begin -->", "<!-- bench.py: end -->"
+
+
+def verdict(ok):
+    return "**met**" if ok else "**not met**"
+
+
+def write_table(r, path):
+    """Replaces the block between BEGIN and END in `path` with the targets against the measurements."""
+    od, t1, t2, t3, t4, t5 = (r["obstacle_dense"], r["target1_rays"], r["target2_step"], r["target3_murmuration_threads2"],
+                              r["target4_threads"], r["target5_realistic"])
+    ray, orc = od["dense_raycast_1"], od["dense_oracle_1"]
+    curve = r["cost_curve"]
+    per = lambda mode: ", ".join(f"{c['uavs']:,}: {c['seconds_per_uav_step'] * 1e6:.2f}" for c in curve[mode])
+    rows = [
+        ("1. rays nearly free: `obstacle_dense`, ray-cast, 1 thread", ">= 100x real time, and <= 1.5x the oracle run",
+         f"{t1['raycast_real_time_factor']:.0f}x real time (median {ray['wall_seconds_median']:.3f} s of {ray['runs']}); "
+         f"{t1['ratio_raycast_over_oracle']:.2f}x the oracle run",
+         verdict(t1["raycast_real_time_factor"] >= 100 and t1["ratio_raycast_over_oracle"] <= 1.5)),
+        ("2. the step: `obstacle_dense`, oracle, 1 thread", ">= 300x real time",
+         f"{t2['oracle_real_time_factor']:.0f}x (median {orc['wall_seconds_median']:.3f} s of {orc['runs']})",
+         verdict(t2["oracle_real_time_factor"] >= 300)),
+        (f"3. `murmuration`, 10,000 UAVs, {t3['simulated_seconds']:g} s, 2 threads", ">= 1x real time, < 1 GiB, order >= 0.9, no UAV contact",
+         f"{t3['real_time_factor']:.2f}x (median {t3['wall_seconds_median']:.1f} s of {t3['runs']}), {t3['peak_rss_mib']:.0f} MiB, "
+         f"order {t3['order_mean']:.3f}, UAV contacts at most {t3['uav_contacts_max']:g} pairs",
+         verdict(t3["real_time_factor"] >= 1 and t3["peak_rss_mib"] < 1024 and t3["order_mean"] >= 0.9
+                 and t3["uav_contacts_max"] == 0)),
+        ("4. two cores: 2 threads against 1", ">= 1.8x on both, byte-identical outputs",
+         f"murmuration {t4['murmuration_speedup']:.2f}x, obstacle_dense {t4['obstacle_dense_speedup']:.2f}x; outputs "
+         + ("identical" if t4["outputs_identical"] else "**differ**"),
+         verdict(min(t4["murmuration_speedup"], t4["obstacle_dense_speedup"]) >= 1.8 and t4["outputs_identical"])),
+        ("5. realism: `obstacle_dense --conditions realistic`, 1 thread", "<= 1.3x the ideal run",
+         f"{t5['ratio_realistic_over_ideal']:.2f}x", verdict(t5["ratio_realistic_over_ideal"] <= 1.3)),
+    ]
+    m = r["machine"]
+    lines = [BEGIN,
+             f"Measured on {r['date']} at commit {r['commit']} with `python3 scripts/bench.py` ({m['cpus']} CPUs, "
+             f"{m['platform']}); medians of runs interleaved across the variants, wall time of the run itself "
+             "(timing.json). Written by the command; do not edit by hand.",
+             "",
+             "| target | goal | measured | verdict |", "|---|---|---|---|"]
+    lines += [f"| {a} | {b} | {c} | {d} |" for a, b, c, d in rows]
+    lines += ["", "Cost per UAV-step (us, `murmuration` at its initial density, 2 s, 1 thread), metric: " + per("metric")
+              + "; topological: " + per("topological") + ".", END]
+    with open(path) as f:
+        text = f.read()
+    if BEGIN not in text or END not in text:
+        sys.exit(f"bench: {path} has no {BEGIN} ... {END} block")
+    head, rest = text.split(BEGIN, 1)
+    tail = rest.split(END, 1)[1]
+    tmp = path + ".partial"
+    with open(tmp, "w") as f:
+        f.write(head + "\n".join(lines) + tail)
+    os.replace(tmp, path)
+    print(f"bench: wrote the table of {path}", file=sys.stderr)
 
 
 def plot_cost_curve(curve, path, commit):
