@@ -30,8 +30,6 @@ class NeighbourLists {
   /// Ids j != i with |p_j - p_i| <= radius, ascending.
   void query(std::size_t i, std::vector<int>& out) const;
 
-  double radius() const { return radius_; }
-
  private:
   double radius_, skin_;
   NeighbourGrid grid_;

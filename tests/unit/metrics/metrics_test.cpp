@@ -112,6 +112,21 @@ TEST(Metrics, ClearancesEqualTheBruteForceMinimaOverEveryPair) {
   EXPECT_EQ(per, want_per);
   EXPECT_EQ(m.virtual_zone_uavs, want_zone);
   EXPECT_GT(want_zone, 10);
+
+  // The same in uneven blocks, merged in another order, as the step does on its pool.
+  MetricsScratch placed;
+  place_obstacles(in, placed);
+  std::vector<ClearanceBlock> blocks(3);
+  clearances(in, placed, 0, 7, blocks[0]);
+  clearances(in, placed, 7, 290, blocks[1]);
+  clearances(in, placed, 290, uavs.size(), blocks[2]);
+  merge_clearances(blocks[2], blocks[0]);
+  merge_clearances(blocks[2], blocks[1]);
+  std::vector<double> per_blocks;
+  const Metrics b = finish_metrics(in, blocks[2], per_blocks, placed);
+  EXPECT_EQ(b.min_obstacle_clearance, want_min);
+  EXPECT_EQ(per_blocks, want_per);
+  EXPECT_EQ(b.virtual_zone_uavs, want_zone);
 }
 
 }  // namespace
