@@ -39,6 +39,12 @@ endif()
 add_library(starling_flags INTERFACE)
 target_compile_options(starling_flags INTERFACE -ffp-contract=off -Wall -Wextra -Wpedantic
   $<$<BOOL:${STARLING_WERROR}>:-Werror>)
+# Sanitizer and fuzzing builds keep line tables only (-g1): the reports' stack
+# traces still name file and line, and it compiles much faster than full debug
+# information on the Eigen-, YAML- and JSON-heavy sources (CI's time budget).
+if(STARLING_SANITIZE OR STARLING_TSAN OR STARLING_FUZZ)
+  string(REPLACE "-g" "-g1" CMAKE_CXX_FLAGS_RELWITHDEBINFO "${CMAKE_CXX_FLAGS_RELWITHDEBINFO}")
+endif()
 if(STARLING_SANITIZE)
   target_compile_options(starling_flags INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
     -fno-sanitize-recover=undefined)
