@@ -100,7 +100,7 @@ def main():
         return all(filecmp.cmp(os.path.join(a, f), os.path.join(b, f), shallow=False)
                    for f in ("trajectory.csv", "metrics.csv", "obstacles.csv", "leader.csv", "summary.json"))
 
-    def stats(name, runs):
+    def stats(runs):
         walls = [r[0] for r in runs]
         summary = runs[0][1]
         med = statistics.median(walls)
@@ -116,7 +116,7 @@ def main():
                       ("dense_oracle_1", dense, ["sensor.type=oracle"], 1),
                       ("dense_raycast_2", dense, ["sensor.type=raycast"], 2),
                       ("dense_realistic_1", dense, ["sensor.type=raycast", "conditions=realistic"], 1)], args.repeats)
-    st = {name: stats(name, runs) for name, runs in od.items()}
+    st = {name: stats(runs) for name, runs in od.items()}
     results["obstacle_dense"] = st
     results["target1_rays"] = {
         "raycast_real_time_factor": st["dense_raycast_1"]["real_time_factor"],
@@ -132,7 +132,7 @@ def main():
     sets = [f"duration={args.murmuration_seconds}"] if args.murmuration_seconds else []
     mur = interleaved([("murmuration_1", scen("murmuration"), sets, 1), ("murmuration_2", scen("murmuration"), sets, 2)],
                       args.murmuration_repeats)
-    m1, m2 = stats("murmuration_1", mur["murmuration_1"]), stats("murmuration_2", mur["murmuration_2"])
+    m1, m2 = stats(mur["murmuration_1"]), stats(mur["murmuration_2"])
     s2 = mur["murmuration_2"][0][1]
     m2.update({"order_mean": s2["order"]["mean"], "uav_contacts_max": s2["uav_contacts"]["max"],
                "safety_min": s2["safety"]["min"], "target_real_time_factor": 1.0, "target_peak_rss_mib": 1024,

@@ -116,11 +116,14 @@ def surface_distance(o, p, t):
         yaw, sc = o.get("yaw", 0.0), o.get("scale", 1.0)
         dx, dy, dz = p[0] - c[0], p[1] - c[1], p[2] - c[2]
         lx, ly = math.cos(yaw) * dx + math.sin(yaw) * dy, -math.sin(yaw) * dx + math.cos(yaw) * dy
-        q, mid, half = (lx / sc, ly / sc, dz / sc), [0.5 * (lo[k] + hi[k]) for k in range(3)], [0.5 * (hi[k] - lo[k]) for k in range(3)]
-        d = [abs(q[k] - mid[k]) - half[k] for k in range(3)]
-        outside = math.sqrt(sum(max(x, 0) ** 2 for x in d))
-        return sc * (outside if outside > 0 else max(d))
-    d = [abs(p[k] - c[k]) - 0.5 * o["size"][k] for k in range(3)]
+        mid = [0.5 * (lo[k] + hi[k]) for k in range(3)]
+        return sc * box_distance((lx / sc, ly / sc, dz / sc), mid, [hi[k] - lo[k] for k in range(3)])
+    return box_distance(p, c, o["size"])
+
+
+def box_distance(p, centre, size):
+    """Distance from p to the surface of an axis-aligned box (negative inside)."""
+    d = [abs(p[k] - centre[k]) - 0.5 * size[k] for k in range(3)]
     outside = math.sqrt(sum(max(x, 0) ** 2 for x in d))
     return outside if outside > 0 else max(d)
 
