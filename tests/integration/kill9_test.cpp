@@ -126,9 +126,11 @@ void expect_nothing_claims_completion(const fs::path& run) {
   }
 }
 
+/// A run that cannot finish before the kill: 4 million steps (dynamic_threat simulates 300 s in
+/// under a second on the CI machine, so "long" has to be far longer than any kill delay).
 std::vector<std::string> long_run(const fs::path& out, bool force) {
   std::vector<std::string> a = {"run", source_path("scenarios/dynamic_threat.yaml").string(), "--out", out.string(),
-                                "--quiet", "--threads", "1", "--set", "duration=300"};
+                                "--quiet", "--threads", "1", "--set", "duration=100000"};
   if (force) a.push_back("--force");
   return a;
 }

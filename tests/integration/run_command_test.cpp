@@ -157,7 +157,7 @@ TEST(RunCommand, SigtermLeavesConsistentIncompleteOutputs) {
     const int devnull = open("/dev/null", O_WRONLY);
     dup2(devnull, 2);
     execl(test::starling_exe(), test::starling_exe(), "run", scenario.c_str(), "--out", out.c_str(), "--quiet", "--threads", "1",
-          static_cast<char*>(nullptr));
+          "--set", "duration=100000", static_cast<char*>(nullptr));  // far longer than the wait below
     _exit(127);
   }
   // Wait until the run is under way (its partial files exist), then stop it.
@@ -173,7 +173,7 @@ TEST(RunCommand, SigtermLeavesConsistentIncompleteOutputs) {
   EXPECT_EQ(summary["status"], "interrupted");
   const double reached = summary["simulated_seconds"].get<double>();
   EXPECT_GT(reached, 0.0);
-  EXPECT_LT(reached, 100.0);
+  EXPECT_LT(reached, 100000.0);
   // Every CSV parses: as many cells on every row as in the header, no sample after the time reached.
   for (const char* f : {"trajectory.csv", "leader.csv", "obstacles.csv", "metrics.csv"}) {
     const auto csv = read_csv(out / f);
