@@ -70,6 +70,11 @@ if(STARLING_FUZZ)
   add_subdirectory(fuzz)       # libFuzzer targets
 endif()
 
+# The layer graph (name, folders, layers it depends on), read by the unit test Layers.*.
+get_property(starling_layers GLOBAL PROPERTY STARLING_LAYERS)
+list(JOIN starling_layers "\n" starling_layers)
+file(GENERATE OUTPUT ${CMAKE_BINARY_DIR}/layers.txt CONTENT "${starling_layers}\n")
+
 if(STARLING_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

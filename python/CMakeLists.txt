@@ -36,7 +36,8 @@ endif()
 message(STATUS "Python package: build/python/starling for ${Python3_EXECUTABLE} (pybind11 ${pybind11_VERSION})")
 
 # The extension links the static core into a shared object.
-set_property(TARGET starling_core starling_mpi_driver PROPERTY POSITION_INDEPENDENT_CODE ON)
+get_property(starling_layer_targets GLOBAL PROPERTY STARLING_LAYER_TARGETS)
+set_property(TARGET ${starling_layer_targets} starling_mpi_driver PROPERTY POSITION_INDEPENDENT_CODE ON)
 
 set(STARLING_PYTHON_DIR ${PROJECT_BINARY_DIR}/python)
 file(GLOB STARLING_BINDING_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)

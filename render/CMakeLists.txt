@@ -5,13 +5,15 @@ pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)  # headers in /usr/include/s
 find_package(ZLIB REQUIRED)
 find_package(Threads REQUIRED)
 
-file(GLOB STARLING_RENDER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
-add_library(starling_render STATIC ${STARLING_RENDER_SOURCES})
+starling_layer(starling_render FOLDERS render
+  SOURCES src/camera.cpp src/frame_sequence.cpp src/gl_shapes.cpp src/image.cpp src/mesh.cpp src/osmesa_context.cpp
+          src/overlay.cpp src/png_encode.cpp src/png_writer.cpp src/recorded_run.cpp src/renderer.cpp
+          src/scene_pass.cpp src/scene_snapshot.cpp src/snapshot_from_simulation.cpp src/text_painter.cpp
+          src/trail_history.cpp src/video.cpp src/web_page.cpp src/web_replay.cpp
+  DEPENDS starling_report Threads::Threads
+  PRIVATE PkgConfig::OSMESA PkgConfig::STB ZLIB::ZLIB)
 target_include_directories(starling_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                             PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(starling_render
-  PUBLIC starling_core Threads::Threads
-  PRIVATE starling_flags PkgConfig::OSMESA PkgConfig::STB ZLIB::ZLIB)
 target_compile_definitions(starling_render PRIVATE STARLING_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets")
 # three.js for `starling view`, read when the page is written (not needed to build). Debian's
 # libjs-three installs it in /usr/share/javascript/three; without it `view` says how to get it.

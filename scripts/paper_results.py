@@ -3,7 +3,8 @@
 
 For each paper scenario, each controller configuration (starling literal,
 starling calibrated, olfati_saber, plus the labelled sensitivity variants) and
-each sensor (raycast, oracle), runs `starling run` over several seeds and
+each sensor (raycast, oracle), runs the seeds as `starling sweep`s (the one
+experiment engine: its run list, overrides, resume and executor) and
 tabulates each run's comparison statistics as `starling stats` prints them
 (mean and spread over the seeds): the summary.json numbers and the order
 parameter over the avoidance window, computed by the same C++ code that judges
@@ -14,14 +15,14 @@ the claims in `starling compare`. Python 3 standard library only.
 """
 
 import argparse
-import concurrent.futures
+import csv
 import datetime
 import json
 import math
-import os
 import pathlib
 import platform
 import shlex
+import shutil
 import statistics
 import subprocess
 import sys
@@ -30,51 +31,65 @@ ROOT = pathlib.Path(__file__).resolve().parent.parent
 SCENARIOS = ["obstacle_dense", "dynamic_threat", "static_and_dynamic"]
 SENSORS = ["raycast", "oracle"]
 
-# (label, controller type, --set assignments). The first three are the
+# (label, controller type, fixed overrides). The first three are the
 # comparison the paper makes; the rest are sensitivity variants of documented
 # switches, reported separately and not part of any preset.
 CONFIGS = [
-    ("starling literal", "starling", ["controller.profile=literal"]),
-    ("starling calibrated", "starling", ["controller.profile=calibrated"]),
-    ("olfati_saber", "olfati_saber", []),
+    ("starling literal", "starling", {"controller.profile": "literal"}),
+    ("starling calibrated", "starling", {"controller.profile": "calibrated"}),
+    ("olfati_saber", "olfati_saber", {}),
 ]
 VARIANTS = [
-    ("calibrated, c5 = 8 (larger evasion gain)", "starling", ["controller.profile=calibrated", "controller.c5=8"]),
+    ("calibrated, c5 = 8 (larger evasion gain)", "starling", {"controller.profile": "calibrated", "controller.c5": 8}),
     ("calibrated, position_form per_metre", "starling",
-     ["controller.profile=calibrated", "controller.position_form=per_metre"]),
+     {"controller.profile": "calibrated", "controller.position_form": "per_metre"}),
     ("calibrated, vehicle.rear_command_turn (extension)", "starling",
-     ["controller.profile=calibrated", "vehicle.rear_command_turn=true"]),
+     {"controller.profile": "calibrated", "vehicle.rear_command_turn": "true"}),
 ]
 
 
-def run_one(binary, scenario, controller, sets, sensor, seed, out_dir):
-    out = out_dir / f"{scenario}" / f"{controller}-{'_'.join(s.split('=')[1] for s in sets) or 'default'}" / sensor / str(seed)
-    cmd = [str(binary), "run", str(ROOT / "scenarios" / f"{scenario}.yaml"), "--set", f"seed={seed}",
-           "--controller", controller, "--sensor", sensor, "--quiet", "--force", "--threads", "1", "--out", str(out)]
-    for s in sets:
-        cmd += ["--set", s]
-    subprocess.run(cmd, check=True)
-    summary = json.loads((out / "summary.json").read_text())
+def sweep_config(binary, name, scenarios, controller, sets, sensors, seeds, out_dir, jobs):
+    """Runs one configuration as a sweep (bases x sensors x seeds, runs kept); returns
+    {(scenario, sensor, seed): per-run statistics}."""
+    out = out_dir / name
+    shutil.rmtree(out, ignore_errors=True)  # every call runs afresh: a rebuilt binary must not reuse runs
+    out.mkdir(parents=True)
+    sweep = out / "sweep.yaml"
+    lines = ["base:"] + [f"  - {ROOT / 'scenarios' / (s + '.yaml')}" for s in scenarios]
+    lines += [f"controllers: [{controller}]", f"seeds: [{', '.join(map(str, seeds))}]",
+              f"grid: {{sensor.type: [{', '.join(sensors)}]}}"]
+    if sets:
+        lines.append("set: {" + ", ".join(f"{k}: {v}" for k, v in sets.items()) + "}")
+    sweep.write_text("\n".join(lines) + "\n")
+    subprocess.run([str(binary), "sweep", str(sweep), "--out", str(out / "sweep"), "--jobs", str(jobs),
+                    "--keep-runs", "--no-plots", "--quiet"], check=True)
+    with open(out / "sweep" / "runs.csv", newline="") as f:
+        rows = list(csv.DictReader(f))
+    dirs = [out / "sweep" / "runs" / r["run_id"] for r in rows]
     # The comparison statistics as `starling compare` computes them, avoidance window included
     # (docs/REPORTS.md): one definition, in the C++ code, not another one here.
-    stats = json.loads(subprocess.run([str(binary), "stats", str(out)], check=True, capture_output=True,
-                                      text=True).stdout)["runs"][0]["metrics"]
-    (out / "trajectory.csv").unlink(missing_ok=True)  # large, and not needed here
-    return {
-        "safety_min": stats["safety.min"],
-        "clearance_min": stats["min_obstacle_clearance.min"],
-        "uav_distance_min": stats["min_uav_distance.min"],
-        "order_mean": stats["order.mean"],
-        "order_min": stats["order.min"],
-        "window_order_mean": stats["avoidance.order_mean"],
-        "window_order_min": stats["avoidance.order_min"],
-        "final_tracking": stats["final.tracking_error"],
-        "uavs_in_zone": stats["contacts.uavs_ever_in_obstacle_zone"],
-        "obstacle_contact_steps": summary["contacts"]["obstacle_contact_steps"],
-        "uav_pair_contacts": stats["contacts.uav_pair_contacts_total"],
-        "complete": summary["complete"],
-        "wall_seconds": json.loads((out / "timing.json").read_text())["wall_seconds"],
-    }
+    stats = json.loads(subprocess.run([str(binary), "stats", *map(str, dirs)], check=True, capture_output=True,
+                                      text=True).stdout)["runs"]
+    results = {}
+    for row, d, st in zip(rows, dirs, stats):
+        m = st["metrics"]
+        results[(row["scenario"], row["sensor.type"], int(row["seed"]))] = {
+            "safety_min": m["safety.min"],
+            "clearance_min": m["min_obstacle_clearance.min"],
+            "uav_distance_min": m["min_uav_distance.min"],
+            "order_mean": m["order.mean"],
+            "order_min": m["order.min"],
+            "window_order_mean": m["avoidance.order_mean"],
+            "window_order_min": m["avoidance.order_min"],
+            "final_tracking": m["final.tracking_error"],
+            "uavs_in_zone": m["contacts.uavs_ever_in_obstacle_zone"],
+            "obstacle_contact_steps": float(row["contacts.obstacle_contact_steps"]),
+            "uav_pair_contacts": m["contacts.uav_pair_contacts_total"],
+            "complete": st["complete"],
+            "wall_seconds": json.loads((d / "timing.json").read_text())["wall_seconds"],
+        }
+        (d / "trajectory.csv").unlink(missing_ok=True)  # large, and not needed here
+    return results
 
 
 def cell(values, digits):
@@ -127,15 +142,13 @@ def main():
     out_dir = pathlib.Path(args.out_dir)
     configs = CONFIGS + ([] if args.no_variants else VARIANTS)
 
-    jobs = {}
-    with concurrent.futures.ThreadPoolExecutor(max_workers=args.jobs) as pool:
-        for scenario in scenarios:
-            for label, controller, sets in configs:
-                for sensor in sensors:
-                    for seed in args.seeds:
-                        key = (scenario, label, sensor, seed)
-                        jobs[key] = pool.submit(run_one, binary, scenario, controller, sets, sensor, seed, out_dir)
-        results = {k: f.result() for k, f in jobs.items()}
+    results = {}
+    for index, (label, controller, sets) in enumerate(configs):
+        print(f"[{index + 1}/{len(configs)}] {label}", flush=True)
+        runs = sweep_config(binary, f"config{index}", scenarios, controller, sets, sensors, args.seeds, out_dir,
+                            args.jobs)
+        for (scenario, sensor, seed), r in runs.items():
+            results[(scenario, label, sensor, seed)] = r
 
     commit = subprocess.run(["git", "-C", str(ROOT), "rev-parse", "--short", "HEAD"], capture_output=True,
                             text=True).stdout.strip()

@@ -34,6 +34,8 @@ starling_test_suite(starling_integration_tests integration integration)
 starling_test_suite(starling_paper_tests paper paper)
 # Its own binary: it replaces the global operator new to count allocations.
 starling_test_suite(starling_alloc_tests alloc unit)
+# Layers.* reads the layer graph that the CMake files declare.
+target_compile_definitions(starling_unit_tests PRIVATE STARLING_LAYERS_FILE="${CMAKE_BINARY_DIR}/layers.txt")
 
 # The renderer's tests (tests/unit/render/, tests/integration/frames_test.cpp) need starling_render.
 if(TARGET starling_render)

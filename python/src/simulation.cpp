@@ -10,7 +10,7 @@
 #include "bindings.hpp"
 #include "starling/control/external.hpp"
 #include "starling/record/run_recorder.hpp"
-#include "starling/sim/run_scenario.hpp"
+#include "starling/record/run_scenario.hpp"
 #include "starling/sim/simulation.hpp"
 
 namespace starling::python {

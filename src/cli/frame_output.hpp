@@ -9,8 +9,8 @@
 #include <memory>
 #include <string>
 
+#include "starling/record/run_scenario.hpp"
 #include "starling/scenario/scenario.hpp"
-#include "starling/sim/run_scenario.hpp"
 
 namespace starling::cli {
 

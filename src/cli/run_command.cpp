@@ -6,8 +6,8 @@
 
 #include "cli/commands.hpp"
 #include "cli/frame_output.hpp"
+#include "starling/record/run_scenario.hpp"
 #include "starling/scenario/load_scenario.hpp"
-#include "starling/sim/run_scenario.hpp"
 
 namespace starling::cli {
 

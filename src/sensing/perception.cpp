@@ -23,6 +23,86 @@ std::span<const double> without_ground(const RayFan& fan, const SensorReading& r
   return out;
 }
 
+/// The points of cluster `c` in s.cluster_points.
+std::span<const Vec2> points_of(const PerceptionScratch& s, int c) {
+  return std::span<const Vec2>(s.cluster_points).subspan(s.offsets[c], s.offsets[c + 1] - s.offsets[c]);
+}
+
+/// Per cluster, the ring(s) closest to horizontal among its hits: the cross-section at the
+/// UAV's own altitude where the obstacle has one. Their horizontal points go to
+/// s.cluster_points, laid out cluster by cluster (s.offsets).
+void gather_best_rings(const RayFan& fan, int clusters, PerceptionScratch& s) {
+  const std::size_t n = fan.size();
+  s.best_tilt.assign(static_cast<std::size_t>(clusters), kPi);
+  for (std::size_t r = 0; r < n; ++r)
+    if (s.labels[r] >= 0) {
+      double& best = s.best_tilt[static_cast<std::size_t>(s.labels[r])];
+      best = std::min(best, std::fabs(fan.rays()[r].elevation));
+    }
+  s.offsets.assign(static_cast<std::size_t>(clusters) + 1, 0);
+  for (std::size_t r = 0; r < n; ++r)
+    if (s.labels[r] >= 0 && std::fabs(fan.rays()[r].elevation) == s.best_tilt[static_cast<std::size_t>(s.labels[r])])
+      ++s.offsets[static_cast<std::size_t>(s.labels[r]) + 1];
+  for (int c = 0; c < clusters; ++c) s.offsets[c + 1] += s.offsets[c];
+  s.cluster_points.resize(s.offsets.back());
+  s.fill = s.offsets;
+  for (std::size_t r = 0; r < n; ++r)
+    if (s.labels[r] >= 0 && std::fabs(fan.rays()[r].elevation) == s.best_tilt[static_cast<std::size_t>(s.labels[r])])
+      s.cluster_points[s.fill[static_cast<std::size_t>(s.labels[r])]++] = horizontal(s.points[r]);
+}
+
+/// Fits a circle to each cluster. A rim hit at grazing incidence can fall beyond the
+/// breakpoint gap and split off; a cluster whose every point lies on another cluster's
+/// fitted circle is part of that obstacle and joins it (s.merged_into).
+void fit_and_merge(const RayFan& fan, int clusters, const Vec2& viewpoint, double tolerance, PerceptionScratch& s) {
+  s.clusters.resize(static_cast<std::size_t>(clusters));
+  for (int c = 0; c < clusters; ++c) {
+    ClusterMeasurement& m = s.clusters[static_cast<std::size_t>(c)];
+    m.circle = estimate_circle(points_of(s, c), viewpoint, fan.azimuth_step(), tolerance);
+    m.hits = static_cast<int>(points_of(s, c).size());
+  }
+  s.merged_into.assign(static_cast<std::size_t>(clusters), -1);
+  for (int c = 0; c < clusters; ++c) {
+    ClusterMeasurement& host = s.clusters[static_cast<std::size_t>(c)];
+    if (!host.circle.fitted || s.merged_into[static_cast<std::size_t>(c)] >= 0) continue;
+    bool grew = false;
+    for (int d = 0; d < clusters; ++d) {
+      if (d == c || s.merged_into[static_cast<std::size_t>(d)] >= 0) continue;
+      bool on_circle = true;
+      for (const Vec2& q : points_of(s, d))
+        on_circle = on_circle && std::fabs((q - host.circle.center).norm() - host.circle.radius) <= tolerance;
+      if (!on_circle) continue;
+      s.merged_into[static_cast<std::size_t>(d)] = c;
+      grew = true;
+    }
+    if (!grew) continue;
+    s.merged_points.assign(points_of(s, c).begin(), points_of(s, c).end());
+    for (int d = 0; d < clusters; ++d)
+      if (s.merged_into[static_cast<std::size_t>(d)] == c)
+        s.merged_points.insert(s.merged_points.end(), points_of(s, d).begin(), points_of(s, d).end());
+    host.circle = estimate_circle(s.merged_points, viewpoint, fan.azimuth_step(), tolerance);
+    host.hits = static_cast<int>(s.merged_points.size());
+  }
+}
+
+/// What the tracker gets (s.measurements): the clusters that were not merged, a wall or a
+/// building (an unfitted, huge extent circle) as a chain of small circles.
+void collect_measurements(int clusters, const Vec2& viewpoint, double tolerance, PerceptionScratch& s) {
+  s.measurements.clear();
+  for (int c = 0; c < clusters; ++c) {
+    if (s.merged_into[static_cast<std::size_t>(c)] >= 0) continue;
+    const ClusterMeasurement& m = s.clusters[static_cast<std::size_t>(c)];
+    if (may_be_wall(m.circle)) {
+      sort_by_bearing(points_of(s, c), viewpoint, s.merged_points);
+      if (is_polygonal(s.merged_points, tolerance)) {
+        append_chain(s.merged_points, s.measurements);
+        continue;
+      }
+    }
+    s.measurements.push_back(m);
+  }
+}
+
 }  // namespace
 
 Perception::Perception(const SensorConfig& config, std::optional<double> ground_height)
@@ -57,75 +137,9 @@ void Perception::update(const RayFan& fan, const SensorReading& reading, Percept
     if (std::isfinite(ranges[r])) s.points[r] = reading.origin + ranges[r] * fan.direction(r, cp, sp);
   const int clusters = segment_scan(fan, ranges, s.points, segmentation_, s.labels);
 
-  // Per cluster, the ring(s) closest to horizontal among its hits: the
-  // cross-section at the UAV's own altitude where the obstacle has one.
-  s.best_tilt.assign(static_cast<std::size_t>(clusters), kPi);
-  for (std::size_t r = 0; r < n; ++r)
-    if (s.labels[r] >= 0) {
-      double& best = s.best_tilt[static_cast<std::size_t>(s.labels[r])];
-      best = std::min(best, std::fabs(fan.rays()[r].elevation));
-    }
-  // Horizontal points of each cluster's best ring, laid out cluster by cluster.
-  s.offsets.assign(static_cast<std::size_t>(clusters) + 1, 0);
-  for (std::size_t r = 0; r < n; ++r)
-    if (s.labels[r] >= 0 && std::fabs(fan.rays()[r].elevation) == s.best_tilt[static_cast<std::size_t>(s.labels[r])])
-      ++s.offsets[static_cast<std::size_t>(s.labels[r]) + 1];
-  for (int c = 0; c < clusters; ++c) s.offsets[c + 1] += s.offsets[c];
-  s.cluster_points.resize(s.offsets.back());
-  s.fill = s.offsets;
-  for (std::size_t r = 0; r < n; ++r)
-    if (s.labels[r] >= 0 && std::fabs(fan.rays()[r].elevation) == s.best_tilt[static_cast<std::size_t>(s.labels[r])])
-      s.cluster_points[s.fill[static_cast<std::size_t>(s.labels[r])]++] = horizontal(s.points[r]);
-  auto points_of = [&](int c) {
-    return std::span<const Vec2>(s.cluster_points).subspan(s.offsets[c], s.offsets[c + 1] - s.offsets[c]);
-  };
-
-  const Vec2& viewpoint = view.origin;
-  s.clusters.resize(static_cast<std::size_t>(clusters));
-  for (int c = 0; c < clusters; ++c) {
-    ClusterMeasurement& m = s.clusters[static_cast<std::size_t>(c)];
-    m.circle = estimate_circle(points_of(c), viewpoint, fan.azimuth_step(), fit_tolerance_);
-    m.hits = static_cast<int>(points_of(c).size());
-  }
-  // A rim hit at grazing incidence can fall beyond the breakpoint gap and
-  // split off; a cluster whose every point lies on another cluster's fitted
-  // circle is part of that obstacle and joins it.
-  s.merged_into.assign(static_cast<std::size_t>(clusters), -1);
-  for (int c = 0; c < clusters; ++c) {
-    ClusterMeasurement& host = s.clusters[static_cast<std::size_t>(c)];
-    if (!host.circle.fitted || s.merged_into[static_cast<std::size_t>(c)] >= 0) continue;
-    bool grew = false;
-    for (int d = 0; d < clusters; ++d) {
-      if (d == c || s.merged_into[static_cast<std::size_t>(d)] >= 0) continue;
-      bool on_circle = true;
-      for (const Vec2& q : points_of(d))
-        on_circle = on_circle && std::fabs((q - host.circle.center).norm() - host.circle.radius) <= fit_tolerance_;
-      if (!on_circle) continue;
-      s.merged_into[static_cast<std::size_t>(d)] = c;
-      grew = true;
-    }
-    if (!grew) continue;
-    s.merged_points.assign(points_of(c).begin(), points_of(c).end());
-    for (int d = 0; d < clusters; ++d)
-      if (s.merged_into[static_cast<std::size_t>(d)] == c) s.merged_points.insert(s.merged_points.end(), points_of(d).begin(), points_of(d).end());
-    host.circle = estimate_circle(s.merged_points, viewpoint, fan.azimuth_step(), fit_tolerance_);
-    host.hits = static_cast<int>(s.merged_points.size());
-  }
-  // What the tracker gets: the clusters that were not merged, a wall or a
-  // building (an unfitted, huge extent circle) as a chain of small circles.
-  s.measurements.clear();
-  for (int c = 0; c < clusters; ++c) {
-    if (s.merged_into[static_cast<std::size_t>(c)] >= 0) continue;
-    const ClusterMeasurement& m = s.clusters[static_cast<std::size_t>(c)];
-    if (may_be_wall(m.circle)) {
-      sort_by_bearing(points_of(c), viewpoint, s.merged_points);
-      if (is_polygonal(s.merged_points, fit_tolerance_)) {
-        append_chain(s.merged_points, s.measurements);
-        continue;
-      }
-    }
-    s.measurements.push_back(m);
-  }
+  gather_best_rings(fan, clusters, s);
+  fit_and_merge(fan, clusters, view.origin, fit_tolerance_, s);
+  collect_measurements(clusters, view.origin, fit_tolerance_, s);
   tracker_.update(view, s.measurements);
 }
 

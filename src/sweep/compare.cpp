@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "starling/common/errors.hpp"
+#include "starling/record/run_scenario.hpp"
 #include "starling/report/claims.hpp"
 #include "starling/report/figure_data.hpp"
 #include "starling/report/figures.hpp"
@@ -16,7 +17,6 @@
 #include "starling/report/run_data.hpp"
 #include "starling/report/run_stats.hpp"
 #include "starling/scenario/load_scenario.hpp"
-#include "starling/sim/run_scenario.hpp"
 #include "starling/sweep/executor.hpp"
 #include "starling/sweep/progress.hpp"
 #include "starling/sweep/sweep.hpp"
@@ -126,6 +126,45 @@ RunsOutcome execute_runs(const CompareRuns& plan, const CompareOptions& o, const
   return outcome;
 }
 
+/// The comparison's figures in DIR/figures/ (the first seed side by side, or every seed
+/// overlaid); returns each figure with its path relative to DIR.
+std::vector<std::pair<FigureId, std::string>> draw_figures(const std::vector<std::vector<RunData>>& runs,
+                                                           const std::vector<std::uint64_t>& seeds,
+                                                           const std::filesystem::path& out_dir, const FigureSize& size) {
+  const std::filesystem::path fig_dir = out_dir / "figures";
+  std::filesystem::create_directories(fig_dir);
+  ScratchDir scratch(out_dir, "figures");
+  const RunData &left = runs[0][0], &right = runs[1][0];
+  const Extent extent = flight_extent({&left, &right});
+  std::vector<std::vector<PlotRun>> groups(2);
+  SeriesRanges first_seed_ranges, all_ranges;
+  for (int c = 0; c < 2; ++c)
+    for (std::size_t k = 0; k < runs[c].size(); ++k) {
+      std::string tag = "c";  // not "c" + ...: GCC 12's false -Wrestrict
+      tag += std::to_string(c);
+      tag += "_s";
+      tag += std::to_string(seeds[k]);
+      PlotRun pr{&runs[c][k], tag};
+      const SeriesRanges r = write_figure_data(runs[c][k], extent, scratch.path(), pr.tag);
+      if (c == 0 && k == 0)
+        first_seed_ranges = all_ranges = r;
+      else
+        all_ranges.merge(r);
+      if (k == 0 && c == 1) first_seed_ranges.merge(r);
+      groups[c].push_back(pr);
+    }
+  std::vector<FigureScript> scripts;
+  std::vector<std::pair<FigureId, std::string>> figures;
+  for (const FigureInfo& f : figure_list()) {
+    scripts.push_back({std::string(f.name), f.overlay_in_compare ? overlay_script(f.id, groups, all_ranges)
+                                                                 : side_by_side_script(f.id, groups[0][0], groups[1][0],
+                                                                                       extent, first_seed_ranges)});
+    figures.emplace_back(f.id, "figures/" + std::string(f.name) + ".png");
+  }
+  render_figures(scripts, size, scratch, fig_dir);
+  return figures;
+}
+
 }  // namespace
 
 CompareResult run_compare(const CompareOptions& o, std::ostream& progress) {
@@ -167,33 +206,8 @@ CompareResult run_compare(const CompareOptions& o, std::ostream& progress) {
     }
 
   if (!o.quiet) progress << "compare: drawing figures\n";
-  const std::filesystem::path fig_dir = result.out_dir / "figures";
-  std::filesystem::create_directories(fig_dir);
-  ScratchDir scratch(result.out_dir, "figures");
+  const std::vector<std::pair<FigureId, std::string>> figures = draw_figures(runs, seeds, result.out_dir, o.size);
   const RunData &left = runs[0][0], &right = runs[1][0];
-  const Extent extent = flight_extent({&left, &right});
-  std::vector<std::vector<PlotRun>> groups(2);
-  SeriesRanges first_seed_ranges, all_ranges;
-  for (int c = 0; c < 2; ++c)
-    for (std::size_t k = 0; k < runs[c].size(); ++k) {
-      PlotRun pr{&runs[c][k], "c" + std::to_string(c) + "_s" + std::to_string(seeds[k])};
-      const SeriesRanges r = write_figure_data(runs[c][k], extent, scratch.path(), pr.tag);
-      if (c == 0 && k == 0)
-        first_seed_ranges = all_ranges = r;
-      else
-        all_ranges.merge(r);
-      if (k == 0 && c == 1) first_seed_ranges.merge(r);
-      groups[c].push_back(pr);
-    }
-  std::vector<FigureScript> scripts;
-  std::vector<std::pair<FigureId, std::string>> figures;
-  for (const FigureInfo& f : figure_list()) {
-    scripts.push_back({std::string(f.name), f.overlay_in_compare ? overlay_script(f.id, groups, all_ranges)
-                                                                 : side_by_side_script(f.id, groups[0][0], groups[1][0],
-                                                                                       extent, first_seed_ranges)});
-    figures.emplace_back(f.id, "figures/" + std::string(f.name) + ".png");
-  }
-  render_figures(scripts, o.size, scratch, fig_dir);
 
   if (o.plot_runs) {
     if (!o.quiet) progress << "compare: drawing each run's own figures\n";

@@ -85,6 +85,46 @@ Scenario load_run_scenario(const SweepSpec& spec, const RunSpec& run) {
   return parse_scenario(b.text, b.path, run.overrides);
 }
 
+namespace {
+
+struct BaseInfo {
+  std::string name, controller;  ///< the scenario's name and its own controller type
+};
+
+/// The base alone must load (with the fixed overrides) to learn its name and default controller.
+BaseInfo load_base(const SweepSpec& spec, const BaseScenario& base, const std::vector<Override>& fixed) {
+  try {
+    const Scenario s = parse_scenario(base.text, base.path, fixed);
+    return {s.name, std::string(s.controller.type())};
+  } catch (const InputError& e) {
+    const auto c = find_culprit(spec, {}, std::vector<bool>(spec.grid.size(), false), e.what());
+    throw InputError(c ? sweep_message(spec, c->at, c->key_path, "rejected by " + base.path + ": " + e.what())
+                       : sweep_message(spec, base.at, "base", e.what()));
+  }
+}
+
+/// Validates one grid point with its first seed (load, then draw the initial state) and
+/// returns the hash of its resolved scenario, which holds that first seed (a run's
+/// fingerprint adds its own).
+std::string validate_point(const SweepSpec& spec, const BaseScenario& base, const std::string& controller,
+                           const std::vector<Override>& overrides, const std::vector<std::size_t>& choice,
+                           const std::vector<bool>& applies) {
+  try {
+    std::vector<Override> o = overrides;
+    o.push_back({"seed", std::to_string(spec.seeds.front())});
+    const Scenario s = parse_scenario(base.text, base.path, o);
+    const std::string resolved = scenario_to_yaml(s);
+    draw_initial_states(s);  // the swarm must fit its initial box
+    return hash_hex(resolved);
+  } catch (const InputError& e) {
+    const auto c = find_culprit(spec, choice, applies, e.what());
+    const std::string what = "rejected by " + base.path + " with controller " + controller + ": " + e.what();
+    throw InputError(c ? sweep_message(spec, c->at, c->key_path, what) : sweep_message(spec, base.at, "base", what));
+  }
+}
+
+}  // namespace
+
 RunList build_run_list(const SweepSpec& spec) {
   RunList list;
   for (std::size_t bi = 0; bi < spec.bases.size(); ++bi) {
@@ -94,18 +134,9 @@ RunList build_run_list(const SweepSpec& spec) {
     std::vector<Override> fixed;
     for (const auto& s : spec.set)
       if (!is_controller_key(s.value.path)) fixed.push_back(s.value);
-    std::string base_name, base_controller;
-    try {
-      const Scenario s = parse_scenario(base.text, base.path, fixed);
-      base_name = s.name;
-      base_controller = std::string(s.controller.type());
-    } catch (const InputError& e) {
-      const auto c = find_culprit(spec, {}, std::vector<bool>(spec.grid.size(), false), e.what());
-      throw InputError(c ? sweep_message(spec, c->at, c->key_path, "rejected by " + base.path + ": " + e.what())
-                         : sweep_message(spec, base.at, "base", e.what()));
-    }
+    const BaseInfo info = load_base(spec, base, fixed);
     const std::vector<std::string> controllers =
-        spec.controllers.empty() ? std::vector<std::string>{base_controller} : spec.controllers;
+        spec.controllers.empty() ? std::vector<std::string>{info.controller} : spec.controllers;
 
     check_controller_keys(spec, controllers);
 
@@ -128,27 +159,13 @@ RunList build_run_list(const SweepSpec& spec) {
         for (std::size_t a = 0; a < spec.grid.size(); ++a)
           if (applies[a]) key += spec.grid[a].key + "=" + spec.grid[a].values[choice[a]] + "\n";
 
-        // Validate the point once, with its first seed: load, then build the initial state.
-        std::string resolved;
-        try {
-          std::vector<Override> o = overrides;
-          o.push_back({"seed", std::to_string(spec.seeds.front())});
-          const Scenario s = parse_scenario(base.text, base.path, o);
-          resolved = scenario_to_yaml(s);
-          draw_initial_states(s);  // the swarm must fit its initial box
-        } catch (const InputError& e) {
-          const auto c = find_culprit(spec, choice, applies, e.what());
-          const std::string what = "rejected by " + base.path + " with controller " + controller + ": " + e.what();
-          throw InputError(c ? sweep_message(spec, c->at, c->key_path, what) : sweep_message(spec, base.at, "base", what));
-        }
-        // The resolved text holds the first seed; the fingerprint adds the run's own.
-        const std::string point_hash = hash_hex(resolved);
+        const std::string point_hash = validate_point(spec, base, controller, overrides, choice, applies);
 
         for (std::uint64_t seed : spec.seeds) {
           RunSpec r;
           r.index = list.runs.size();
           r.base = bi;
-          r.scenario = base_name;
+          r.scenario = info.name;
           r.controller = controller;
           for (std::size_t a = 0; a < spec.grid.size(); ++a)
             r.grid.push_back(applies[a] ? std::optional<std::string>(spec.grid[a].values[choice[a]]) : std::nullopt);

@@ -5,7 +5,7 @@
 #include "starling/common/errors.hpp"
 #include "starling/common/number_format.hpp"
 #include "starling/metrics/run_schema.hpp"
-#include "starling/sim/run_scenario.hpp"
+#include "starling/record/run_scenario.hpp"
 
 namespace starling::sweep {
 

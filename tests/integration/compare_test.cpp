@@ -169,21 +169,18 @@ namespace starling {
 namespace {
 
 TEST(Compare, ClaimsAgreeWithThePaperTestsJudge) {
-  // The paper tests (tests/paper) simulate the same configurations their own
-  // way; judged by their judge, they must give compare's sentence for every claim.
+  // The paper tests (tests/paper) get their runs from a sweep and judge them with their
+  // judge; on the same configuration they must give compare's sentence for every claim.
   const auto dir = scratch_dir();
   const auto r = run_cli(compare_args(dir / "cmp"));
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const std::string md = read_text(dir / "cmp" / "report.md");
-  std::vector<std::vector<report::RunStats>> stats(2);
-  Scenario scenario;
-  for (std::size_t c = 0; c < kControllers.size(); ++c)
-    for (int seed = 1; seed <= 2; ++seed) {
-      scenario = test::shipped_scenario("obstacle_dense", {"seed=" + std::to_string(seed), "duration=8",
-                                                           "swarm.count=8", "controller.type=" + kControllers[c]});
-      stats[c].push_back(paper::simulate(scenario, dir / "paper_run"));
-    }
-  const std::vector<report::Claim> claims = paper::judge(stats[0], stats[1], scenario);
+  const paper::Comparison runs =
+      paper::sweep_comparison(dir / "paper", "obstacle_dense", {{"duration", "8"}, {"swarm.count", "8"}}, {1, 2});
+  ASSERT_EQ(runs.starling.size(), 2u);
+  ASSERT_EQ(runs.baseline.size(), 2u);
+  const Scenario scenario = test::shipped_scenario("obstacle_dense", {"duration=8", "swarm.count=8"});
+  const std::vector<report::Claim> claims = paper::judge(runs.starling, runs.baseline, scenario);
   ASSERT_EQ(claims.size(), 4u);
   for (const report::Claim& c : claims) EXPECT_NE(md.find("- " + c.sentence + "\n"), std::string::npos) << c.sentence;
 }

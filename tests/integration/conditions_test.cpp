@@ -7,8 +7,8 @@
 
 #include <cmath>
 
+#include "starling/record/run_scenario.hpp"
 #include "starling/scenario/load_scenario.hpp"
-#include "starling/sim/run_scenario.hpp"
 #include "starling/sim/simulation.hpp"
 #include "support/test_support.hpp"
 

@@ -1,6 +1,6 @@
-// The paper's claims (issue 3) for the starling controller in its default
-// (calibrated) profile against the Olfati-Saber baseline, five seeds per
-// scenario, ray-cast sensing unless stated. Run with `ctest -L paper`.
+// The paper's claims (docs/REPORTS.md) for the starling controller in its
+// default (calibrated) profile against the Olfati-Saber baseline, five seeds
+// per scenario, ray-cast sensing unless stated. Run with `ctest -L paper`.
 //
 // Claims 1-4 are judged by `starling compare`'s judge (report::judge_claims,
 // docs/REPORTS.md, "How the claims are judged") and must be "held"; claim 5

@@ -1,6 +1,6 @@
 #pragma once
-// The paper's claims of issue 3 over the runs of one scenario (five seeds
-// each): starling in its default (calibrated) profile against the
+// The paper's claims (docs/REPORTS.md, "Claims") over the runs of one
+// scenario (five seeds each): starling in its default (calibrated) profile against the
 // Olfati-Saber baseline, both with the same sensor, judged by the one judge
 // of `starling compare` (report::judge_claims, docs/REPORTS.md). Each claim's
 // sentence carries the numbers it rests on, so a failure message reads as a
@@ -22,13 +22,8 @@ inline std::vector<report::Claim> judge(const std::vector<report::RunStats>& pro
 
 /// Claims 1-4 of one shipped scenario with one sensor, over kSeeds.
 inline std::vector<report::Claim> verdicts(const std::string& scenario, const std::string& sensor) {
-  std::vector<RunSpec> specs;
-  for (int seed : kSeeds) specs.push_back({scenario, "starling", "calibrated", sensor, seed});
-  for (int seed : kSeeds) specs.push_back({scenario, "olfati_saber", "", sensor, seed});
-  const std::vector<report::RunStats> all = run_all(specs);
-  const std::size_t n = std::size(kSeeds);
-  const std::vector<report::RunStats> st(all.begin(), all.begin() + n), os(all.begin() + n, all.end());
-  return judge(st, os, scenario_of(specs.front()));
+  const Comparison c = comparison(scenario, "calibrated", sensor);
+  return judge(c.starling, c.baseline, test::shipped_scenario(scenario, {}));
 }
 
 }  // namespace starling::paper

@@ -15,14 +15,12 @@ namespace {
 class SafeProfile : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(SafeProfile, NoUavEverInAZoneAndTheOrderHolds) {
-  std::vector<RunSpec> specs;
-  for (int seed : kSeeds) specs.push_back({GetParam(), "starling", "safe", "raycast", seed});
-  for (int seed : kSeeds) specs.push_back({GetParam(), "olfati_saber", "", "raycast", seed});
-  const std::vector<report::RunStats> runs = run_all(specs);
-  const std::size_t n = std::size(kSeeds);
-  for (std::size_t k = 0; k < n; ++k) {
-    const report::RunStats& safe = runs[k];
-    const report::RunStats& baseline = runs[n + k];
+  const Comparison runs = comparison(GetParam(), "safe", "raycast");
+  ASSERT_EQ(runs.starling.size(), kSeeds.size());
+  ASSERT_EQ(runs.baseline.size(), kSeeds.size());
+  for (std::size_t k = 0; k < kSeeds.size(); ++k) {
+    const report::RunStats& safe = runs.starling[k];
+    const report::RunStats& baseline = runs.baseline[k];
     SCOPED_TRACE("seed " + std::to_string(safe.seed));
     ASSERT_TRUE(safe.complete) << safe.status;
     EXPECT_EQ(safe.value("contacts.uavs_ever_in_obstacle_zone"), 0.0);

@@ -1,6 +1,6 @@
 #pragma once
-// The paper's claims 1-4 (project issue 3) judged from the numbers of one
-// comparison: each verdict and its one-sentence explanation are computed from
+// The paper's claims 1-4 (docs/REPORTS.md, "How the claims are judged"),
+// judged from the numbers of one comparison: each verdict and its one-sentence explanation are computed from
 // the runs' statistics, never written in advance.
 
 #include <string>
@@ -18,7 +18,7 @@ inline constexpr double kTrackingClaimMetres = 15.0;
 enum class Verdict { held, partly_held, not_held, not_judged };
 
 struct Claim {
-  int number = 0;    ///< 1-4 as in issue 3
+  int number = 0;    ///< 1-4 as in docs/REPORTS.md
   std::string name;  ///< "safety", "baseline worse", ...
   Verdict verdict = Verdict::not_judged;
   std::string sentence;  ///< one sentence, with the numbers it rests on

@@ -11,7 +11,7 @@
 #include <cstdint>
 
 #include "starling/common/gauss_markov.hpp"
-#include "starling/scenario/conditions.hpp"
+#include "starling/vehicle/gnss_config.hpp"
 
 namespace starling {
 

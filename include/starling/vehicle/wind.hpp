@@ -8,7 +8,7 @@
 #include <cstdint>
 
 #include "starling/common/gauss_markov.hpp"
-#include "starling/scenario/conditions.hpp"
+#include "starling/vehicle/wind_config.hpp"
 
 namespace starling {
 

@@ -1,7 +1,7 @@
 // RunSession: the run driver stepped by its owner (as the Python package does)
 // gives the run of run_scenario(), and refuses to record a run already under way.
 
-#include "starling/sim/run_scenario.hpp"
+#include "starling/record/run_scenario.hpp"
 
 #include <gtest/gtest.h>
 

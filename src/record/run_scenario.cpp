@@ -1,4 +1,4 @@
-#include "starling/sim/run_scenario.hpp"
+#include "starling/record/run_scenario.hpp"
 
 #include <chrono>
 #include <cstdio>
