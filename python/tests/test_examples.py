@@ -22,3 +22,12 @@ def test_python_controller_then_plot(tmp_path):
 
 def test_random_policy_episode():
     assert "steps of 4 x dt" in example("random_policy.py", "--duration", "1")
+
+
+def test_estimates_under_noise_sees_the_cylinders():
+    # Without noise the typical estimate of obstacle_dense's 10 m cylinders is 10 m.
+    lines = example("estimates_under_noise.py", "--noise", "0", "--seconds", "12").strip().splitlines()
+    assert "radii in the file: 10 m" in lines[0]
+    noise, held, radii, count = (cell.strip() for cell in lines[-1].split("|"))
+    assert noise == "0" and float(held) > 0 and int(count) > 0
+    assert radii.split(" / ")[1] == "10.00"
