@@ -23,7 +23,7 @@ function(starling_layer name)
 endfunction()
 
 starling_layer(starling_common FOLDERS common config
-  SOURCES common/number_format.cpp common/progress_line.cpp common/work_pool.cpp config/yaml_map.cpp
+  SOURCES common/file_text.cpp common/number_format.cpp common/progress_line.cpp common/work_pool.cpp config/yaml_map.cpp
   DEPENDS Eigen3::Eigen yaml-cpp)
 target_compile_definitions(starling_common PUBLIC STARLING_VERSION="${PROJECT_VERSION}")
 

@@ -3,21 +3,18 @@
 #include <algorithm>
 #include <cctype>
 #include <cstdlib>
-#include <fstream>
 #include <sstream>
 
 #include "starling/common/errors.hpp"
+#include "starling/common/file_text.hpp"
 
 namespace starling::render {
 
 namespace {
 
 std::string read_text(const std::filesystem::path& file, const std::string& hint) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw InputError(file.string() + ": not found" + hint);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
+  if (auto text = read_file_text(file)) return std::move(*text);
+  throw InputError(file.string() + ": not found" + hint);
 }
 
 /// An inlined script must not end its own <script> element early.

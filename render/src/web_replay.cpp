@@ -4,12 +4,11 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
-#include <fstream>
 #include <limits>
-#include <sstream>
 #include <vector>
 
 #include "starling/common/errors.hpp"
+#include "starling/common/file_text.hpp"
 #include "starling/render/mesh.hpp"
 #include "starling/render/recorded_run.hpp"
 #include "starling/report/csv_table.hpp"
@@ -49,11 +48,8 @@ std::int16_t clamp16(double v) {
 }
 
 std::string read_whole(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw InputError(file.string() + ": cannot read");
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
+  if (auto text = read_file_text(file)) return std::move(*text);
+  throw InputError(file.string() + ": cannot read");
 }
 
 /// The four plotted metrics, thinned to kMaxPlotPoints (a missing minimum becomes null).

@@ -1,8 +1,9 @@
 #include "starling/report/document.hpp"
 
-#include <fstream>
 #include <sstream>
 #include <stdexcept>
+
+#include "starling/common/file_text.hpp"
 
 namespace starling::report {
 
@@ -100,11 +101,8 @@ std::string html_inline(const std::string& s) {
 }
 
 std::string read_bytes(const std::filesystem::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  if (!in) throw std::runtime_error(p.string() + ": cannot read the figure to embed it");
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
+  if (auto bytes = read_file_text(p)) return std::move(*bytes);
+  throw std::runtime_error(p.string() + ": cannot read the figure to embed it");
 }
 
 constexpr const char* kStyle =

@@ -10,10 +10,10 @@
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
-#include <fstream>
 #include <sstream>
 
 #include "starling/common/errors.hpp"
+#include "starling/common/file_text.hpp"
 #include "starling/record/atomic_file.hpp"
 
 extern char** environ;
@@ -27,13 +27,6 @@ constexpr const char* kInstallHint = "install it with `sudo apt-get install gnup
 bool is_executable(const std::filesystem::path& p) {
   std::error_code ec;
   return std::filesystem::is_regular_file(p, ec) && ::access(p.c_str(), X_OK) == 0;
-}
-
-std::string read_all(const std::filesystem::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
 }
 
 }  // namespace
@@ -122,7 +115,7 @@ void render_figures(const std::vector<FigureScript>& figures, const FigureSize& 
     const int status = run_gnuplot_script(exe, scratch.path(), script);
     if (status != 0 || !std::filesystem::exists(scratch.path() / png)) {
       scratch.keep();
-      std::string err = read_all(scratch.path() / (script + ".stderr"));
+      std::string err = read_file_text(scratch.path() / (script + ".stderr")).value_or("");
       if (err.size() > 4000) err = err.substr(0, 4000) + "\n...";
       throw GnuplotError("gnuplot failed on " + (scratch.path() / script).string() +
                          (status < 0 ? std::string(" (could not start ") + exe + ")"

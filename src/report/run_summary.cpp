@@ -1,21 +1,18 @@
 #include "starling/report/run_summary.hpp"
 
-#include <fstream>
-#include <sstream>
 
 #include "starling/common/errors.hpp"
+#include "starling/common/file_text.hpp"
 
 namespace starling::report {
 
 nlohmann::json read_run_summary(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw InputError(file.string() + ": cannot read (is this a run directory written by `starling run`?)");
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (text.str().empty()) throw InputError(file.string() + ":1: empty file, expected a JSON object");
+  const std::optional<std::string> text = read_file_text(file);
+  if (!text) throw InputError(file.string() + ": cannot read (is this a run directory written by `starling run`?)");
+  if (text->empty()) throw InputError(file.string() + ":1: empty file, expected a JSON object");
   nlohmann::json j;
   try {
-    j = nlohmann::json::parse(text.str());
+    j = nlohmann::json::parse(*text);
   } catch (const nlohmann::json::exception& e) {
     // parse_error and also out_of_range (a number too large for a double).
     throw InputError(file.string() + ": not valid JSON: " + e.what());

@@ -2,8 +2,8 @@
 
 #include <cmath>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
+
+#include "starling/common/file_text.hpp"
 
 #include "scenario/loader_parts.hpp"
 
@@ -56,11 +56,9 @@ Scenario load_scenario(const std::string& path, const std::vector<Override>& ove
   if (!ec && size > kMaxScenarioBytes)
     throw InputError(path + ": file is " + std::to_string(size) + " bytes; scenarios are limited to " +
                      std::to_string(kMaxScenarioBytes) + " bytes");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": cannot be opened for reading");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_scenario(text.str(), path, overrides);
+  const std::optional<std::string> text = read_file_text(path);
+  if (!text) throw InputError(path + ": cannot be opened for reading");
+  return parse_scenario(*text, path, overrides);
 }
 
 }  // namespace starling

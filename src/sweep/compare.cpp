@@ -1,13 +1,13 @@
 #include "starling/sweep/compare.hpp"
 
 #include <chrono>
-#include <fstream>
 #include <iomanip>
 #include <ostream>
 #include <set>
 #include <sstream>
 
 #include "starling/common/errors.hpp"
+#include "starling/common/file_text.hpp"
 #include "starling/record/run_scenario.hpp"
 #include "starling/report/claims.hpp"
 #include "starling/report/figure_data.hpp"
@@ -57,18 +57,11 @@ struct CompareRuns {
   std::vector<RunSpec> list;  ///< RunSpec::point is the controller's index (0 proposed, 1 baseline)
 };
 
-std::string file_text(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
 CompareRuns compare_runs(const CompareOptions& o, const std::vector<Override>& base,
                          const std::vector<std::uint64_t>& seeds, const std::string& scenario_name) {
   CompareRuns plan;
   plan.spec.file = o.scenario_path;
-  plan.spec.bases.push_back({o.scenario_path, o.scenario_path, file_text(o.scenario_path), {}});
+  plan.spec.bases.push_back({o.scenario_path, o.scenario_path, read_file_text(o.scenario_path).value_or(""), {}});
   plan.spec.controllers = o.controllers;
   plan.spec.seeds = seeds;
   for (const Override& ov : base) plan.spec.set.push_back({ov, {}});

@@ -3,9 +3,9 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
-#include <fstream>
 #include <sstream>
 
+#include "starling/common/file_text.hpp"
 #include "starling/common/number_format.hpp"
 #include "starling/metrics/run_schema.hpp"
 #include "starling/record/atomic_file.hpp"
@@ -48,14 +48,11 @@ void run_gnuplot(const std::filesystem::path& dir, const std::string& script) {
   }
   const int status = report::run_gnuplot_script(exe, dir, script);
   const std::filesystem::path log = dir / (script + ".stderr");
-  std::ifstream in(log);
-  std::ostringstream text;
-  text << in.rdbuf();
-  in.close();
+  const std::string text = read_file_text(log).value_or("");
   std::error_code ec;
   std::filesystem::remove(log, ec);  // on failure its text is in the message
   if (status < 0) throw PlotError("cannot start gnuplot ('" + exe + "')");
-  if (status != 0) throw PlotError("gnuplot failed on " + (dir / script).string() + ":\n" + text.str());
+  if (status != 0) throw PlotError("gnuplot failed on " + (dir / script).string() + ":\n" + text);
 }
 
 /// A summary field's figure, titled by its name and the schema's unit.

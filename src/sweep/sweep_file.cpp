@@ -2,10 +2,10 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <fstream>
 #include <set>
 #include <sstream>
 
+#include "starling/common/file_text.hpp"
 #include "starling/config/yaml_map.hpp"
 #include "starling/control/controller_params.hpp"
 #include "starling/metrics/run_schema.hpp"
@@ -87,11 +87,9 @@ std::vector<BaseScenario> read_bases(const std::string& source, const std::strin
     std::error_code ec;
     if (!std::filesystem::is_regular_file(b.path, ec))
       fail(source, items[i], kp, "'" + b.path + "': no such scenario file (relative paths start at the sweep file's folder)");
-    std::ifstream in(b.path, std::ios::binary);
-    std::ostringstream text;
-    text << in.rdbuf();
-    if (!in && !in.eof()) fail(source, items[i], kp, "'" + b.path + "': cannot be read");
-    b.text = text.str();
+    std::optional<std::string> text = read_file_text(b.path);
+    if (!text) fail(source, items[i], kp, "'" + b.path + "': cannot be read");
+    b.text = std::move(*text);
     bases.push_back(std::move(b));
   }
   return bases;
@@ -271,11 +269,9 @@ SweepSpec load_sweep_file(const std::string& path) {
   if (!ec && size > kMaxSweepBytes)
     throw InputError(path + ": file is " + std::to_string(size) + " bytes; sweep files are limited to " +
                      std::to_string(kMaxSweepBytes) + " bytes");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": cannot be opened for reading");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_sweep_file(text.str(), path, std::filesystem::path(path).parent_path().string());
+  const std::optional<std::string> text = read_file_text(path);
+  if (!text) throw InputError(path + ": cannot be opened for reading");
+  return parse_sweep_file(*text, path, std::filesystem::path(path).parent_path().string());
 }
 
 }  // namespace starling::sweep
