@@ -15,7 +15,9 @@ std::vector<UavState> draw_initial_states(const Scenario& s) {
   Rng rng(s.seed, rng_stream::kInitialState);
   const int n = s.swarm.count;
   const double sep = in.min_separation;
-  // Hash grid of accepted positions (cell = separation), looked up only, never iterated.
+  // Hash grid of accepted positions (cell = separation), looked up only, never iterated. Not
+  // NeighbourGrid: that one is built whole from a fixed set of points, and rejection sampling
+  // adds one point at a time (a rebuild per accepted UAV would be quadratic).
   std::unordered_map<std::uint64_t, std::vector<int>> cells;
   auto cell_of = [&](const Vec3& p, int dx, int dy, int dz) {
     auto c = [&](double v, int d) { return static_cast<std::uint64_t>(static_cast<std::int64_t>(std::floor(v / sep)) + d + (1 << 20)) & 0x1FFFFF; };
