@@ -116,12 +116,17 @@ std::vector<std::filesystem::path> write_plots(const std::filesystem::path& dir,
       }
       if (!numeric)
         for (std::size_t v = 0; v < xs.size(); ++v) xs[v] = double(v);
+      // Curves are drawn through the values in ascending order (names: in file order), so a
+      // grid written [0, 20, 10, 5] is not a zig-zag.
+      std::vector<std::size_t> order(xs.size());
+      for (std::size_t v = 0; v < order.size(); ++v) order[v] = v;
+      std::stable_sort(order.begin(), order.end(), [&](std::size_t i, std::size_t j) { return xs[i] < xs[j]; });
 
       std::string data = "# " + scenario + ": figures against " + axis.key +
                          "; per controller block: x, then mean low high of each panel\n";
       for (const auto& c : controllers) {
         data += "# controller " + c + "\n";
-        for (std::size_t v = 0; v < axis.values.size(); ++v) {
+        for (const std::size_t v : order) {
           // Runs of (base, controller) at this value, or all of them where the key does not apply.
           std::vector<const RunRow*> group;
           for (std::size_t i = 0; i < list.runs.size(); ++i) {

@@ -1,4 +1,4 @@
-# Robustness, one factor: broadcast rate, Hz (0: every step, 40 Hz) (docs/ROBUSTNESS.md).
+# Robustness, one factor: broadcast rate, Hz (40: every step at dt = 0.025 s) (docs/ROBUSTNESS.md).
 # Every other condition ideal; realistic value: 10 Hz.
 #   starling sweep sweeps/robustness/radio_rate.yaml --out out/robustness/radio_rate --jobs 2
 base:
@@ -8,6 +8,6 @@ base:
 controllers: [starling, olfati_saber]
 seeds: 30
 grid:
-  radio.rate_hz: [0, 20, 10, 5, 2, 1]
+  radio.rate_hz: [40, 20, 10, 5, 2, 1]
 # Panels of the figures: the degradation curves of docs/ROBUSTNESS.md.
 plots: [safety.min, contacts.obstacle_contact_steps, min_uav_distance.min, contacts.uav_contact_steps, order.mean, final.tracking_error]

@@ -216,5 +216,21 @@ TEST(SweepCommand, BadInputIsRefusedBeforeAnyRun) {
   EXPECT_FALSE(std::filesystem::exists(out / "runs"));
 }
 
+TEST(SweepCommand, FigureDataRunsInAscendingOrderOfANumericGridKey) {
+  if (std::system("gnuplot --version > /dev/null 2>&1") != 0) GTEST_SKIP() << "gnuplot is not installed";
+  const auto dir = scratch_dir();
+  const auto file = dir / "sweep.yaml";
+  std::ofstream(file) << "base: " << source_path("scenarios/dynamic_threat.yaml").string() << "\n"
+                      << "controllers: [olfati_saber]\ngrid:\n  swarm.count: [6, 3, 4]\nset: {duration: 0.5}\n";
+  const auto out = dir / "out";
+  const auto r = run_cli({"sweep", file.string(), "--out", out.string(), "--quiet"});
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  std::ifstream data(out / "plots" / "dynamic_threat__swarm.count.dat");
+  std::vector<double> xs;
+  for (std::string line; std::getline(data, line);)
+    if (!line.empty() && line[0] != '#') xs.push_back(std::stod(line.substr(0, line.find(' '))));
+  EXPECT_EQ(xs, (std::vector<double>{3, 4, 6}));
+}
+
 }  // namespace
 }  // namespace starling
