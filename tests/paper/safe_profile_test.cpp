@@ -2,8 +2,8 @@
 // on the paper's three experiments, seeds 1-5, ray-cast sensing: no UAV ever
 // enters an obstacle zone, the swarm keeps its order (mean >= 0.95), and it is
 // at least as safe as the Olfati-Saber baseline on the same seeds. The 100-seed
-// statistics, where static_and_dynamic still fails in 7 seeds, are in
-// docs/RESULTS.md; these five seeds pin the behaviour, they do not prove it.
+// statistics, with the seeds where it is not safe, are in docs/RESULTS.md; these
+// five seeds pin the behaviour, they do not prove it.
 
 #include <gtest/gtest.h>
 
