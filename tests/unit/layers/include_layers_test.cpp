@@ -9,7 +9,6 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
-#include <regex>
 #include <set>
 #include <sstream>
 #include <string>
@@ -81,8 +80,19 @@ struct Include {
   std::string target;
 };
 
+/// The target of a line `#include "target"` (spaces allowed around `#`), or "".
+std::string quoted_include(const std::string& line) {
+  std::size_t i = line.find_first_not_of(" \t");
+  if (i == std::string::npos || line[i] != '#') return "";
+  i = line.find_first_not_of(" \t", i + 1);
+  if (i == std::string::npos || line.compare(i, 7, "include") != 0) return "";
+  i = line.find_first_not_of(" \t", i + 7);
+  if (i == std::string::npos || line[i] != '"') return "";
+  const std::size_t end = line.find('"', i + 1);
+  return end == std::string::npos ? "" : line.substr(i + 1, end - i - 1);
+}
+
 std::vector<Include> quoted_includes(const fs::path& dir) {
-  static const std::regex directive(R"(^\s*#\s*include\s+"([^"]+)\")");
   std::vector<Include> out;
   if (!fs::exists(dir)) return out;
   for (const auto& e : fs::recursive_directory_iterator(dir)) {
@@ -92,8 +102,8 @@ std::vector<Include> quoted_includes(const fs::path& dir) {
     int n = 0;
     for (std::string line; std::getline(in, line);) {
       ++n;
-      std::smatch m;
-      if (std::regex_search(line, m, directive)) out.push_back({e.path(), n, m[1]});
+      const std::string target = quoted_include(line);
+      if (!target.empty()) out.push_back({e.path(), n, target});
     }
   }
   return out;
