@@ -19,6 +19,7 @@ import starling
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 
+
 def probe(path, noise, seconds, seed):
     scenario = starling.load_scenario(path, {"sensor.range_noise": noise, "seed": seed})
     sim = starling.Simulation(scenario)
