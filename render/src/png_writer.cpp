@@ -6,7 +6,7 @@
 
 namespace starling::render {
 
-PngWriter::PngWriter(std::size_t capacity) : capacity_(capacity < 1 ? 1 : capacity), worker_([this] { work(); }) {}
+PngWriter::PngWriter(std::size_t capacity) : capacity_(capacity < 1 ? 1 : capacity), worker_(1, [this] { work(); }) {}
 
 PngWriter::~PngWriter() {
   {

@@ -118,6 +118,60 @@ std::string base64(const void* data, std::size_t bytes) {
   return out;
 }
 
+namespace {
+
+/// The recorded samples a replay keeps (every `every`-th), as the arrays the
+/// viewer reads; the obstacles' descriptions come from the first kept sample.
+struct ReplaySamples {
+  std::vector<double> times, xyz;
+  std::vector<std::int16_t> psi, speed, climb;
+  std::vector<std::uint8_t> mode;
+  std::vector<float> leader;
+  std::vector<std::vector<float>> paths;  ///< per obstacle, its centre at each kept sample
+  nlohmann::json obstacles = nlohmann::json::array();
+
+  void add(const SceneSnapshot& s) {
+    times.push_back(rounded(s.t, 1e-6));
+    for (const UavView& u : s.uavs) {
+      xyz.insert(xyz.end(), {u.position.x(), u.position.y(), u.position.z()});
+      psi.push_back(clamp16(u.psi * 32767.0 / kPi));
+      speed.push_back(clamp16(u.V * 100.0));
+      climb.push_back(clamp16(u.hdot * 100.0));
+      mode.push_back(static_cast<std::uint8_t>(u.mode));
+    }
+    const Vec3 l = s.leader.value_or(Vec3::Zero());
+    leader.insert(leader.end(), {static_cast<float>(l.x()), static_cast<float>(l.y()), static_cast<float>(l.z())});
+    paths.resize(s.obstacles.size());
+    for (std::size_t o = 0; o < s.obstacles.size(); ++o) {
+      const Vec3& c = s.obstacles[o].center;
+      paths[o].insert(paths[o].end(), {static_cast<float>(c.x()), static_cast<float>(c.y()), static_cast<float>(c.z())});
+    }
+    if (times.size() == 1)
+      for (const ObstacleView& o : s.obstacles) obstacles.push_back(obstacle_json(o));
+  }
+
+  /// Writes the arrays into the replay's JSON.
+  void into(nlohmann::json& j) const {
+    const Grid grid(xyz);
+    std::vector<std::int16_t> pos(xyz.size());
+    for (std::size_t k = 0; k < xyz.size(); ++k) pos[k] = grid.code(xyz[k], static_cast<int>(k % 3));
+    j["t"] = times;
+    j["uav"] = {{"origin", grid.origin}, {"step", grid.step}, {"pos", packed(pos)},  {"psi", packed(psi)},
+                {"V", packed(speed)},    {"hdot", packed(climb)}, {"mode", packed(mode)}};
+    j["leader"] = packed(leader);
+    j["obstacles"] = obstacles;
+    for (std::size_t o = 0; o < paths.size(); ++o) {
+      nlohmann::json& oj = j["obstacles"][o];
+      if (oj["moving"].get<bool>())
+        oj["path"] = packed(paths[o]);
+      else
+        oj["center"] = {paths[o][0], paths[o][1], paths[o][2]};
+    }
+  }
+};
+
+}  // namespace
+
 WebReplayData encode_web_replay(const std::filesystem::path& run_dir, const WebReplayOptions& options) {
   const report::RunDir dir = report::open_run_dir(run_dir);
   const TriangleMesh mesh = load_obj_mesh(options.uav_mesh);
@@ -135,11 +189,8 @@ WebReplayData encode_web_replay(const std::filesystem::path& run_dir, const WebR
   // One metrics row per recorded sample: the sample count before streaming the trajectory.
   out.every = options.every > 0 ? options.every : automatic_every(uav_count, static_cast<long long>(metrics.rows()));
 
-  std::vector<double> times, xyz;
-  std::vector<std::int16_t> psi, speed, climb;
-  std::vector<std::uint8_t> mode;
-  std::vector<float> leader;
-  std::vector<std::vector<float>> paths(sc.obstacles.size());
+  ReplaySamples samples;
+  samples.paths.resize(sc.obstacles.size());
   SceneSnapshot s;
   for (long long k = 0; run.next(s); ++k) {
     ++out.recorded;
@@ -147,42 +198,11 @@ WebReplayData encode_web_replay(const std::filesystem::path& run_dir, const WebR
     if (static_cast<long long>(s.uavs.size()) != uav_count)
       throw InputError((run_dir / "summary.json").string() + ": uav_count is " + std::to_string(uav_count) +
                        " but trajectory.csv has " + std::to_string(s.uavs.size()) + " UAVs at t = " + std::to_string(s.t));
-    times.push_back(rounded(s.t, 1e-6));
-    for (const UavView& u : s.uavs) {
-      xyz.insert(xyz.end(), {u.position.x(), u.position.y(), u.position.z()});
-      psi.push_back(clamp16(u.psi * 32767.0 / kPi));
-      speed.push_back(clamp16(u.V * 100.0));
-      climb.push_back(clamp16(u.hdot * 100.0));
-      mode.push_back(static_cast<std::uint8_t>(u.mode));
-    }
-    const Vec3 l = s.leader.value_or(Vec3::Zero());
-    leader.insert(leader.end(), {static_cast<float>(l.x()), static_cast<float>(l.y()), static_cast<float>(l.z())});
-    for (std::size_t o = 0; o < s.obstacles.size(); ++o) {
-      const Vec3& c = s.obstacles[o].center;
-      paths[o].insert(paths[o].end(), {static_cast<float>(c.x()), static_cast<float>(c.y()), static_cast<float>(c.z())});
-    }
-    if (times.size() == 1) {
-      j["obstacles"] = nlohmann::json::array();
-      for (const ObstacleView& o : s.obstacles) j["obstacles"].push_back(obstacle_json(o));
-    }
+    samples.add(s);
   }
-  if (times.empty()) throw InputError((run_dir / "trajectory.csv").string() + ": no samples");
-  out.samples = times.size();
-
-  const Grid grid(xyz);
-  std::vector<std::int16_t> pos(xyz.size());
-  for (std::size_t k = 0; k < xyz.size(); ++k) pos[k] = grid.code(xyz[k], static_cast<int>(k % 3));
-  j["t"] = times;
-  j["uav"] = {{"origin", grid.origin}, {"step", grid.step}, {"pos", packed(pos)},  {"psi", packed(psi)},
-              {"V", packed(speed)},    {"hdot", packed(climb)}, {"mode", packed(mode)}};
-  j["leader"] = packed(leader);
-  for (std::size_t o = 0; o < paths.size(); ++o) {
-    nlohmann::json& oj = j["obstacles"][o];
-    if (oj["moving"].get<bool>())
-      oj["path"] = packed(paths[o]);
-    else
-      oj["center"] = {paths[o][0], paths[o][1], paths[o][2]};
-  }
+  if (samples.times.empty()) throw InputError((run_dir / "trajectory.csv").string() + ": no samples");
+  out.samples = samples.times.size();
+  samples.into(j);
   j["mesh"] = packed(mesh.positions);
   if (sc.ground_height) j["ground"] = *sc.ground_height;  // h of the scenario's ground plane
   j["run"] = {{"scenario", sc.name},

@@ -1,10 +1,18 @@
 #include "starling/common/work_pool.hpp"
 
 #include <algorithm>
-#include <thread>
-#include <vector>
 
 namespace starling {
+
+WorkerThreads::WorkerThreads(int count, const std::function<void()>& body) {
+  threads_.reserve(static_cast<std::size_t>(std::max(0, count)));
+  for (int i = 0; i < count; ++i) threads_.emplace_back(body);
+}
+
+void WorkerThreads::join() {
+  for (auto& t : threads_)
+    if (t.joinable()) t.join();
+}
 
 void run_jobs(std::size_t count, int threads, const std::function<void(std::size_t)>& job,
               const std::atomic<bool>* stop) {
@@ -21,10 +29,7 @@ void run_jobs(std::size_t count, int threads, const std::function<void(std::size
     worker();  // no thread for one worker (the common --jobs 1, and tiny lists)
     return;
   }
-  std::vector<std::thread> pool;
-  pool.reserve(n);
-  for (std::size_t i = 0; i < n; ++i) pool.emplace_back(worker);
-  for (auto& t : pool) t.join();
+  WorkerThreads pool(static_cast<int>(n), worker);
 }
 
 }  // namespace starling

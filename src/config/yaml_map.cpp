@@ -334,6 +334,16 @@ void YamlParamReader::interval(std::string_view key, Interval& value, Bound boun
   value = map_.interval(std::string(key), value, bound);
 }
 
+void YamlParamReader::text(std::string_view key, std::string& value, std::string_view) {
+  value = map_.text(std::string(key), value);
+}
+void YamlParamReader::unsigned_integer(std::string_view key, std::uint64_t& value, std::string_view) {
+  value = map_.unsigned_integer(std::string(key), value);
+}
+void YamlParamReader::required_number(std::string_view key, double& value, Bound bound, std::string_view) {
+  value = map_.number(std::string(key), std::nullopt, bound);
+}
+
 void YamlParamWriter::number(std::string_view key, double& value, Bound, std::string_view) {
   out_ << YAML::Key << std::string(key) << YAML::Value << format_double(value);
 }
@@ -350,6 +360,13 @@ void YamlParamWriter::choice(std::string_view key, int& index, std::span<const s
 void YamlParamWriter::interval(std::string_view key, Interval& value, Bound, std::string_view) {
   out_ << YAML::Key << std::string(key) << YAML::Value << YAML::Flow << YAML::BeginSeq << format_double(value.lo)
        << format_double(value.hi) << YAML::EndSeq;
+}
+
+void YamlParamWriter::text(std::string_view key, std::string& value, std::string_view) {
+  out_ << YAML::Key << std::string(key) << YAML::Value << YAML::DoubleQuoted << value;
+}
+void YamlParamWriter::unsigned_integer(std::string_view key, std::uint64_t& value, std::string_view) {
+  out_ << YAML::Key << std::string(key) << YAML::Value << value;
 }
 
 }  // namespace starling

@@ -1,3 +1,4 @@
+// Local-following pattern, docs/SPEC.md §3; A-labels are the ambiguities of SPEC.md §10.
 #include "starling/control/local_following.hpp"
 
 #include <cmath>

@@ -1,3 +1,4 @@
+// The Olfati-Saber + APF baseline, docs/SPEC.md §5; A-labels are the ambiguities of SPEC.md §10.
 #include "starling/control/olfati_saber.hpp"
 
 #include "starling/control/beta_agent.hpp"

@@ -29,6 +29,8 @@ std::vector<std::string> parameter_keys(ControllerParams& params) {
       keys.emplace_back(k);
     }
     void interval(std::string_view k, Interval&, Bound, std::string_view) override { keys.emplace_back(k); }
+    void text(std::string_view k, std::string&, std::string_view) override { keys.emplace_back(k); }
+    void unsigned_integer(std::string_view k, std::uint64_t&, std::string_view) override { keys.emplace_back(k); }
     using ParamVisitor::choice;
   } collect;
   params.visit(collect);

@@ -1,3 +1,4 @@
+// The starling controller, docs/SPEC.md §3-§4; A-labels are the ambiguities of SPEC.md §10.
 #include "starling/control/starling_controller.hpp"
 
 #include <algorithm>

@@ -118,8 +118,13 @@ void RunSession::on_step(std::function<void(const Simulation&)> fn) {
 }
 
 void RunSession::observe() {
+  const auto t0 = Clock::now();
   stats_->add(sim_->metrics(), sim_->in_zone());
+  const auto t1 = Clock::now();
   if (recorder_ && sim_->step_index() % sim_->scenario().record_every == 0) recorder_->record(*sim_);
+  const auto t2 = Clock::now();
+  statistics_seconds_ += std::chrono::duration<double>(t1 - t0).count();
+  record_seconds_ += std::chrono::duration<double>(t2 - t1).count();
   if (on_step_) on_step_(*sim_);
 }
 
@@ -148,6 +153,11 @@ RunResult RunSession::finish(RunStatus status, std::string message, int threads)
                                    {"real_time_factor", result.wall_seconds > 0 ? result.time_reached / result.wall_seconds : 0.0},
                                    {"steps_per_second", result.wall_seconds > 0 ? result.steps / result.wall_seconds : 0.0},
                                    {"threads", threads}};
+  nlohmann::ordered_json& phases = timing["phase_seconds"];
+  for (std::size_t p = 0; p < kStepPhaseNames.size(); ++p)
+    phases[std::string(kStepPhaseNames[p])] = sim_->phase_times().seconds[p];
+  phases["statistics"] = statistics_seconds_;
+  phases["record"] = record_seconds_;
   result.summary = make_summary(sim_->scenario(), *sim_, *stats_, result);
   if (recorder_) recorder_->finish(result.summary, timing);
   return result;

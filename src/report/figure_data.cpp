@@ -209,71 +209,99 @@ void SeriesRanges::merge(const SeriesRanges& o) {
   uav_count = std::max(uav_count, o.uav_count);
 }
 
-SeriesRanges write_figure_data(const RunData& run, const Extent& extent, const std::filesystem::path& dir,
-                               const std::string& tag) {
-  // Range trackers start empty; a series with no finite value keeps the defaults.
-  struct Span {
-    double lo = std::numeric_limits<double>::infinity(), hi = -std::numeric_limits<double>::infinity();
-    void add(double v) {
-      if (std::isfinite(v)) lo = std::min(lo, v), hi = std::max(hi, v);
-    }
-    void into(double& a, double& b) const {
-      if (lo <= hi) a = lo, b = hi;
-    }
-  };
-  Span sV, sPsi, sH, sOrder, sE, sEh, sSafety, sClear, sT;
-  const std::vector<double> leader_psi = leader_heading(run.leader);
-  const double final_leader_psi = leader_psi.empty() ? 0.0 : leader_psi.back();
-  {
-    DataText d;
-    for (const UavTrack& u : run.uavs) {
-      std::vector<double> psi = unwrap(u.psi);
-      // Whole turns are arbitrary after unwrapping: end nearest the leader's heading.
-      if (!psi.empty()) {
-        const double shift = 2 * kPi * std::round((final_leader_psi - psi.back()) / (2 * kPi));
-        for (double& p : psi) p += shift;
-      }
-      for (std::size_t k = 0; k < u.t.size(); ++k) {
-        (d << u.t[k] << u.x[k] << u.y[k] << u.h[k] << u.V[k] << psi[k] * 180 / kPi).end_line();
-        sT.add(u.t[k]), sV.add(u.V[k]), sPsi.add(psi[k] * 180 / kPi), sH.add(u.h[k]);
-      }
-      d.blank(), d.blank();
-    }
-    save(dir, tag, "uav", d);
-  }
-  {
-    DataText d;
-    const LeaderTrack& l = run.leader;
-    for (std::size_t k = 0; k < l.t.size(); ++k) {
-      const double V = std::hypot(l.vx[k], l.vy[k]), psi = leader_psi[k] * 180 / kPi;
-      (d << l.t[k] << l.x[k] << l.y[k] << l.h[k] << V << psi).end_line();
-      sV.add(V), sPsi.add(psi), sH.add(l.h[k]);
-    }
-    save(dir, tag, "leader", d);
-  }
-  {
-    DataText d;
-    for (const Metrics& m : run.metrics) {
-      sT.add(m.t), sOrder.add(m.order), sE.add(m.tracking_error), sEh.add(m.altitude_error);
-      sSafety.add(m.safety);
-      (d << m.t << m.order << m.safety << m.tracking_error << m.altitude_error
-         << run.uav_count - m.evading - m.following << m.evading << m.following)
-          .end_line();
-    }
-    save(dir, tag, "metrics", d);
-  }
-  {
-    DataText d;
-    for (const ObstacleTrack& o : run.obstacles) {
-      for (std::size_t k = 0; k < o.t.size(); ++k) {
-        (d << o.t[k] << o.min_clearance[k]).end_line();
-        sClear.add(o.min_clearance[k]);
-      }
-      d.blank(), d.blank();
-    }
-    save(dir, tag, "clear", d);
-  }
+namespace {
 
+/// Range of a series' finite values; one with none leaves the defaults alone.
+struct Span {
+  double lo = std::numeric_limits<double>::infinity(), hi = -std::numeric_limits<double>::infinity();
+  void add(double v) {
+    if (std::isfinite(v)) lo = std::min(lo, v), hi = std::max(hi, v);
+  }
+  void into(double& a, double& b) const {
+    if (lo <= hi) a = lo, b = hi;
+  }
+};
+
+struct SeriesSpans {
+  Span V, psi, h, order, e, eh, safety, clear, t;
+
+  SeriesRanges ranges(int uav_count) const {
+    SeriesRanges r;
+    double unused = 0;
+    t.into(unused, r.t1);
+    V.into(r.V0, r.V1);
+    psi.into(r.psi0, r.psi1);
+    h.into(r.h0, r.h1);
+    order.into(r.order0, unused);
+    e.into(unused, r.e_max);
+    eh.into(r.eh0, r.eh1);
+    safety.into(r.safety0, unused);
+    clear.into(r.clear0, r.clear1);
+    r.uav_count = uav_count;
+    return r;
+  }
+};
+
+void write_uav_data(const RunData& run, double final_leader_psi, const std::filesystem::path& dir,
+                    const std::string& tag, SeriesSpans& s) {
+  DataText d;
+  for (const UavTrack& u : run.uavs) {
+    std::vector<double> psi = unwrap(u.psi);
+    // Whole turns are arbitrary after unwrapping: end nearest the leader's heading.
+    if (!psi.empty()) {
+      const double shift = 2 * kPi * std::round((final_leader_psi - psi.back()) / (2 * kPi));
+      for (double& p : psi) p += shift;
+    }
+    for (std::size_t k = 0; k < u.t.size(); ++k) {
+      (d << u.t[k] << u.x[k] << u.y[k] << u.h[k] << u.V[k] << psi[k] * 180 / kPi).end_line();
+      s.t.add(u.t[k]), s.V.add(u.V[k]), s.psi.add(psi[k] * 180 / kPi), s.h.add(u.h[k]);
+    }
+    d.blank(), d.blank();
+  }
+  save(dir, tag, "uav", d);
+}
+
+void write_leader_data(const RunData& run, const std::vector<double>& leader_psi, const std::filesystem::path& dir,
+                       const std::string& tag, SeriesSpans& s) {
+  DataText d;
+  const LeaderTrack& l = run.leader;
+  for (std::size_t k = 0; k < l.t.size(); ++k) {
+    const double V = std::hypot(l.vx[k], l.vy[k]), psi = leader_psi[k] * 180 / kPi;
+    (d << l.t[k] << l.x[k] << l.y[k] << l.h[k] << V << psi).end_line();
+    s.V.add(V), s.psi.add(psi), s.h.add(l.h[k]);
+  }
+  save(dir, tag, "leader", d);
+}
+
+void write_metrics_data(const RunData& run, const std::filesystem::path& dir, const std::string& tag,
+                        SeriesSpans& s) {
+  DataText d;
+  for (const Metrics& m : run.metrics) {
+    s.t.add(m.t), s.order.add(m.order), s.e.add(m.tracking_error), s.eh.add(m.altitude_error);
+    s.safety.add(m.safety);
+    (d << m.t << m.order << m.safety << m.tracking_error << m.altitude_error
+       << run.uav_count - m.evading - m.following << m.evading << m.following)
+        .end_line();
+  }
+  save(dir, tag, "metrics", d);
+}
+
+void write_clearance_data(const RunData& run, const std::filesystem::path& dir, const std::string& tag,
+                          SeriesSpans& s) {
+  DataText d;
+  for (const ObstacleTrack& o : run.obstacles) {
+    for (std::size_t k = 0; k < o.t.size(); ++k) {
+      (d << o.t[k] << o.min_clearance[k]).end_line();
+      s.clear.add(o.min_clearance[k]);
+    }
+    d.blank(), d.blank();
+  }
+  save(dir, tag, "clear", d);
+}
+
+/// Footprints, zones, swept areas, paths and 3-D surfaces of the obstacles.
+void write_obstacle_data(const RunData& run, const Extent& extent, const std::filesystem::path& dir,
+                         const std::string& tag) {
   std::vector<double> times;  // the recorded sample times
   for (const Metrics& m : run.metrics) times.push_back(m.t);
   DataText obs, zone, swept, path, surf;
@@ -301,20 +329,20 @@ SeriesRanges write_figure_data(const RunData& run, const Extent& extent, const s
   save(dir, tag, "swept_xy", swept);
   save(dir, tag, "path_xy", path);
   save(dir, tag, "obs3d", surf);
+}
 
-  SeriesRanges r;
-  double unused = 0;
-  sT.into(unused, r.t1);
-  sV.into(r.V0, r.V1);
-  sPsi.into(r.psi0, r.psi1);
-  sH.into(r.h0, r.h1);
-  sOrder.into(r.order0, unused);
-  sE.into(unused, r.e_max);
-  sEh.into(r.eh0, r.eh1);
-  sSafety.into(r.safety0, unused);
-  sClear.into(r.clear0, r.clear1);
-  r.uav_count = run.uav_count;
-  return r;
+}  // namespace
+
+SeriesRanges write_figure_data(const RunData& run, const Extent& extent, const std::filesystem::path& dir,
+                               const std::string& tag) {
+  SeriesSpans spans;
+  const std::vector<double> leader_psi = leader_heading(run.leader);
+  write_uav_data(run, leader_psi.empty() ? 0.0 : leader_psi.back(), dir, tag, spans);
+  write_leader_data(run, leader_psi, dir, tag, spans);
+  write_metrics_data(run, dir, tag, spans);
+  write_clearance_data(run, dir, tag, spans);
+  write_obstacle_data(run, extent, dir, tag);
+  return spans.ranges(run.uav_count);
 }
 
 }  // namespace starling::report

@@ -11,7 +11,10 @@ namespace starling {
 
 std::int64_t Scenario::step_count() const { return static_cast<std::int64_t>(std::llround(duration / dt)); }
 
-void Scenario::visit_settings(ParamVisitor& v) {
+void Scenario::visit_top_level(ParamVisitor& v) {
+  v.text("name", name, "name of the run, default the file's stem");
+  v.unsigned_integer("seed", seed, "seed of every random stream");
+  v.required_number("duration", duration, Bound::positive(), "s, required");
   v.number("dt", dt, Bound::positive(), "s");
   v.integer("record_every", record_every, Bound::between(1, 1e9), "steps");
   v.number("safety_margin", safety_margin, Bound::non_negative(), "m");

@@ -91,13 +91,10 @@ void emit_obstacle(YAML::Emitter& out, const ObstacleSpec& o) {
 std::string scenario_to_yaml(const Scenario& s) {
   YAML::Emitter out;
   out << YAML::BeginMap;
-  out << YAML::Key << "name" << YAML::Value << YAML::DoubleQuoted << s.name;
-  out << YAML::Key << "seed" << YAML::Value << s.seed;
-  out << YAML::Key << "duration" << YAML::Value << format_double(s.duration);
   Scenario copy = s;  // the visitors take non-const references
   {
     YamlParamWriter w(out);
-    copy.visit_settings(w);
+    copy.visit_top_level(w);
   }
 
   out << YAML::Key << "swarm" << YAML::Value << YAML::BeginMap;

@@ -58,7 +58,7 @@ ObstacleSpec read_obstacle(YamlMap& m) {
   const bool planar = o.shape == ShapeType::cylinder;
   switch (o.shape) {
     case ShapeType::cylinder: {
-      Interval z = m.interval("z", Interval{-1000.0, 1000.0});
+      Interval z = m.interval("z", Interval{ObstacleSpec::kDefaultCylinderBottom, ObstacleSpec::kDefaultCylinderTop});
       if (!(z.hi > z.lo)) m.fail("z", "expected [bottom, top] with bottom < top");
       o.z_min = z.lo;
       o.z_max = z.hi;
@@ -177,13 +177,11 @@ void read_params(YamlMap& root, const char* section, Params& params) {
 
 /// The keys of the top level that are not sections, and the conditions preset.
 void read_top_level(YamlMap& root, Scenario& s) {
-  s.name = root.text("name", std::filesystem::path(s.source).stem().string());
+  s.name = std::filesystem::path(s.source).stem().string();
+  YamlParamReader r(root);
+  s.visit_top_level(r);
   if (s.name.empty() || s.name.find_first_of("/\\") != std::string::npos)
     root.fail("name", "expected a non-empty name without path separators");
-  s.seed = root.unsigned_integer("seed", s.seed);
-  s.duration = root.number("duration", std::nullopt, Bound::positive());  // required: no default
-  YamlParamReader r(root);
-  s.visit_settings(r);
   // The preset first: it sets the defaults the sections below read over.
   const int preset = root.choice("conditions", kConditionsNames, static_cast<int>(s.conditions));
   s.conditions = static_cast<ConditionsPreset>(preset);

@@ -37,6 +37,8 @@ void Simulation::restore(const State& s) {
 
 void Simulation::watch_rays(int uav) { work_->watched_uav = uav; }
 
+const PhaseTimes& Simulation::phase_times() const { return work_->phase_times; }
+
 const SensorReading& Simulation::watched_reading() const { return work_->watched_reading; }
 
 void Simulation::keep_readings() { work_->readings.resize(state_.uavs.size()); }

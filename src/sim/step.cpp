@@ -63,18 +63,26 @@ State initial_state(const Model& m, Workspace& w) {
 }
 
 void step(const Model& m, State& s, Workspace& w) {
+  PhaseTimes& times = w.phase_times;
+  auto t = PhaseTimes::Clock::now();
   phase::sense(m, s, w);
+  t = times.add(StepPhase::sense, t);
   phase::decide_and_integrate(m, s, w);
+  t = times.add(StepPhase::decide_and_integrate, t);
   m.leader.advance(s.leader, m.time(s.step), m.scenario.dt);
   if (!all_finite(s.leader.ref.q) || !all_finite(s.leader.ref.p))
     throw SimulationFault("non-finite virtual leader position or velocity at t = " +
                           format_double(m.time(s.step) + m.scenario.dt) + " s (check leader.velocity)");
   ++s.step;
+  t = times.add(StepPhase::leader, t);
   phase::apply_faults(m, s);
   phase::update_positions(m, s, w);
   w.world.sync(m.time(s.step), w.positions);
+  t = times.add(StepPhase::world_sync, t);
   phase::communicate(m, s, w);
+  t = times.add(StepPhase::communicate, t);
   phase::evaluate(m, s, w);
+  times.add(StepPhase::evaluate, t);
 }
 
 void sync_workspace(const Model& m, const State& s, Workspace& w) {

@@ -19,6 +19,7 @@
 #include "starling/sensing/perception.hpp"
 #include "starling/sim/model.hpp"
 #include "starling/sim/neighbour_lists.hpp"
+#include "starling/sim/phase_times.hpp"
 #include "starling/world/collision_world.hpp"
 
 namespace starling {
@@ -89,6 +90,7 @@ struct Workspace {
   std::vector<Mode> flying_modes;
   MetricsScratch metrics;
   std::vector<ClearanceBlock> clearance_blocks;  ///< one per block of UAVs (phase evaluate)
+  PhaseTimes phase_times;  ///< summed over every step since construction (restore() keeps it)
 
   // For observers (the renderer, Python): the last scans. Not State: they only
   // show what sensing did, and are refilled at the next reading.

@@ -22,10 +22,12 @@
 #include <deque>
 #include <iostream>
 #include <mutex>
+#include <optional>
 #include <set>
 #include <thread>
 
 #include "starling/common/errors.hpp"
+#include "starling/common/work_pool.hpp"
 #include "starling/sweep/executor.hpp"
 #include "starling/sweep/mpi_sweep.hpp"
 
@@ -129,37 +131,68 @@ void coordinate(SweepSession& session, int size) {
   }
 }
 
-/// Ranks > 0: `jobs` threads run what rank 0 assigns.
-void work(const SweepSession& session, int rank, int jobs) {
-  std::mutex lock;
-  std::condition_variable wake;
-  std::deque<std::size_t> tasks;                      // assigned, not started
-  std::deque<std::pair<std::size_t, RunRow>> results;  // finished, not sent
-  bool closing = false;
-  const auto& options = session.options();
+/// A rank's runs between its MPI thread and its run threads: indices rank 0
+/// assigned and rows finished, both waiting to be taken.
+class RankQueue {
+ public:
+  void assign(std::size_t index) {
+    {
+      const std::lock_guard<std::mutex> guard(lock_);
+      tasks_.push_back(index);
+    }
+    wake_.notify_one();
+  }
+  /// Blocks until a run is assigned; empty once closed with nothing left.
+  std::optional<std::size_t> next_task() {
+    std::unique_lock<std::mutex> guard(lock_);
+    wake_.wait(guard, [&] { return closing_ || !tasks_.empty(); });
+    if (tasks_.empty()) return std::nullopt;
+    const std::size_t index = tasks_.front();
+    tasks_.pop_front();
+    return index;
+  }
+  void finished(std::size_t index, RunRow row) {
+    const std::lock_guard<std::mutex> guard(lock_);
+    results_.emplace_back(index, std::move(row));
+  }
+  std::deque<std::pair<std::size_t, RunRow>> take_results() {
+    std::deque<std::pair<std::size_t, RunRow>> ready;
+    const std::lock_guard<std::mutex> guard(lock_);
+    ready.swap(results_);
+    return ready;
+  }
+  void close() {
+    {
+      const std::lock_guard<std::mutex> guard(lock_);
+      closing_ = true;
+    }
+    wake_.notify_all();
+  }
 
-  auto thread_main = [&] {
-    while (true) {
-      std::size_t index;
-      {
-        std::unique_lock<std::mutex> guard(lock);
-        wake.wait(guard, [&] { return closing || !tasks.empty(); });
-        if (tasks.empty()) return;
-        index = tasks.front();
-        tasks.pop_front();
-      }
-      const RunSpec& run = session.list().runs.at(index);
+ private:
+  std::mutex lock_;
+  std::condition_variable wake_;
+  std::deque<std::size_t> tasks_;
+  std::deque<std::pair<std::size_t, RunRow>> results_;
+  bool closing_ = false;
+};
+
+/// Ranks > 0: `jobs` threads run what rank 0 assigns; this (the only MPI)
+/// thread passes assignments in and results out.
+void work(const SweepSession& session, int rank, int jobs) {
+  RankQueue queue;
+  const auto& options = session.options();
+  WorkerThreads threads(jobs, [&] {
+    while (const std::optional<std::size_t> index = queue.next_task()) {
+      const RunSpec& run = session.list().runs.at(*index);
       RunOneOptions one;
       if (options.keep_runs) one.keep_dir = session.store().run_dir(run);
       one.stop = options.stop;
       RunRow row = run_one(session.spec(), run, one);
       row.worker = "rank " + std::to_string(rank);
-      const std::lock_guard<std::mutex> guard(lock);
-      results.emplace_back(index, std::move(row));
+      queue.finished(*index, std::move(row));
     }
-  };
-  std::vector<std::thread> threads;
-  for (int i = 0; i < jobs; ++i) threads.emplace_back(thread_main);
+  });
 
   for (int i = 0; i < jobs; ++i) send_empty(0, kRequest);
   int stops = 0, in_flight = 0;
@@ -170,12 +203,7 @@ void work(const SweepSession& session, int rank, int jobs) {
       send_empty(0, kAlive);
       last_sent = Clock::now();
     }
-    std::deque<std::pair<std::size_t, RunRow>> ready;
-    {
-      const std::lock_guard<std::mutex> guard(lock);
-      ready.swap(results);
-    }
-    for (auto& [index, row] : ready) {
+    for (auto& [index, row] : queue.take_results()) {
       const nlohmann::ordered_json j = {{"index", index}, {"row", row_to_json(row)}};
       send_text(0, kResult, j.dump());
       last_sent = Clock::now();
@@ -190,12 +218,8 @@ void work(const SweepSession& session, int rank, int jobs) {
       if (st.MPI_TAG == kAssign) {
         std::uint64_t index = 0;
         check(MPI_Recv(&index, 1, MPI_UINT64_T, 0, kAssign, MPI_COMM_WORLD, MPI_STATUS_IGNORE), "MPI_Recv");
-        {
-          const std::lock_guard<std::mutex> guard(lock);
-          tasks.push_back(static_cast<std::size_t>(index));
-        }
+        queue.assign(static_cast<std::size_t>(index));
         ++in_flight;
-        wake.notify_one();
       } else {
         receive(st);
         ++stops;
@@ -204,12 +228,8 @@ void work(const SweepSession& session, int rank, int jobs) {
     // Runs take seconds: polling every few milliseconds costs nothing.
     if (!busy) std::this_thread::sleep_for(std::chrono::milliseconds(2));
   }
-  {
-    const std::lock_guard<std::mutex> guard(lock);
-    closing = true;
-  }
-  wake.notify_all();
-  for (auto& t : threads) t.join();
+  queue.close();
+  threads.join();
   send_empty(0, kDone);
 }
 

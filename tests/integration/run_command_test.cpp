@@ -56,7 +56,20 @@ TEST(RunCommand, WritesEveryDocumentedFileWithItsColumns) {
   EXPECT_DOUBLE_EQ(summary["simulated_seconds"].get<double>(), 2.0);
   EXPECT_TRUE(summary["safety"].contains("min"));
   EXPECT_TRUE(summary["order"].contains("mean"));
-  EXPECT_TRUE(read_json(out / "timing.json").contains("wall_seconds"));
+  std::ifstream timing_file(out / "timing.json");
+  const auto timing = nlohmann::ordered_json::parse(timing_file);
+  // The phases' times, in step order, then statistics and record: each part of the run's wall time.
+  std::vector<std::string> phases;
+  double phase_sum = 0;
+  for (const auto& [name, seconds] : timing.at("phase_seconds").items()) {
+    phases.push_back(name);
+    EXPECT_GE(seconds.get<double>(), 0.0) << name;
+    phase_sum += seconds.get<double>();
+  }
+  EXPECT_EQ(phases, (std::vector<std::string>{"sense", "decide_and_integrate", "leader", "world_sync", "communicate",
+                                               "evaluate", "statistics", "record"}));
+  EXPECT_GT(phase_sum, 0.0);
+  EXPECT_LE(phase_sum, timing.at("wall_seconds").get<double>());
   // No partial files remain after a complete run.
   for (const auto& e : std::filesystem::directory_iterator(out)) EXPECT_NE(e.path().extension(), ".partial") << e.path();
 }

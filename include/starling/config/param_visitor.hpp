@@ -3,6 +3,7 @@
 // writing and documentation (the Drake "Serialize" idea): a struct lists its
 // fields once in `visit(ParamVisitor&)`, and each visitor does its own job.
 
+#include <cstdint>
 #include <limits>
 #include <span>
 #include <string>
@@ -49,6 +50,13 @@ class ParamVisitor {
   virtual void choice(std::string_view key, int& index, std::span<const std::string_view> names,
                       std::string_view doc) = 0;
   virtual void interval(std::string_view key, Interval& value, Bound bound, std::string_view doc) = 0;
+  virtual void text(std::string_view key, std::string& value, std::string_view doc) = 0;
+  virtual void unsigned_integer(std::string_view key, std::uint64_t& value, std::string_view doc) = 0;
+  /// A number the file must give (a reader refuses its absence); `value` is
+  /// only written. Every other visitor treats it as `number`.
+  virtual void required_number(std::string_view key, double& value, Bound bound, std::string_view doc) {
+    number(key, value, bound, doc);
+  }
 
   /// Enum convenience: `names[i]` is the spelling of enumerator value i.
   template <class Enum, std::size_t N>

@@ -100,6 +100,9 @@ class YamlParamReader final : public ParamVisitor {
   void choice(std::string_view key, int& index, std::span<const std::string_view> names,
               std::string_view doc) override;
   void interval(std::string_view key, Interval& value, Bound bound, std::string_view doc) override;
+  void text(std::string_view key, std::string& value, std::string_view doc) override;
+  void unsigned_integer(std::string_view key, std::uint64_t& value, std::string_view doc) override;
+  void required_number(std::string_view key, double& value, Bound bound, std::string_view doc) override;
   using ParamVisitor::choice;
 
  private:
@@ -116,6 +119,8 @@ class YamlParamWriter final : public ParamVisitor {
   void choice(std::string_view key, int& index, std::span<const std::string_view> names,
               std::string_view doc) override;
   void interval(std::string_view key, Interval& value, Bound bound, std::string_view doc) override;
+  void text(std::string_view key, std::string& value, std::string_view doc) override;
+  void unsigned_integer(std::string_view key, std::uint64_t& value, std::string_view doc) override;
   using ParamVisitor::choice;
 
  private:

@@ -85,6 +85,7 @@ class RunSession {
   std::unique_ptr<MetricsSummary> stats_;
   std::unique_ptr<RunRecorder> recorder_;
   std::function<void(const Simulation&)> on_step_;
+  double statistics_seconds_ = 0.0, record_seconds_ = 0.0;  ///< wall time of observe()'s two parts
   std::string fault_;
   bool finished_ = false;
 };

@@ -68,9 +68,9 @@ struct Scenario {
 
   /// Number of integration steps: duration / dt, exact by validation.
   std::int64_t step_count() const;
-  /// The top-level numbers with defaults (dt, record_every, safety_margin,
-  /// virtual_zone_clearance); name, seed and the required duration are read apart.
-  void visit_settings(ParamVisitor& v);
+  /// The keys of the top level that are not sections. The default of `name` is
+  /// the stem of `source`, which a reader sets before visiting.
+  void visit_top_level(ParamVisitor& v);
 };
 
 /// Sets the defaults of the sensor, gnss, radio and wind sections to a preset

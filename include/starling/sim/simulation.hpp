@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "starling/sim/model.hpp"
+#include "starling/sim/phase_times.hpp"
 #include "starling/sim/state.hpp"
 
 namespace starling {
@@ -91,6 +92,8 @@ class Simulation {
   /// UAV i's last scan since keep_readings(); empty ranges before the first (and with the oracle sensor).
   const SensorReading& reading(int uav) const;
   const RayFan& ray_fan() const { return model_.sensor.fan(); }
+  /// Wall time of each step phase, summed over every step() so far.
+  const PhaseTimes& phase_times() const;
   /// The obstacle estimates UAV i decided with at the last step.
   std::span<const ObstacleEstimate> estimates(int uav) const {
     return state_.estimates[static_cast<std::size_t>(uav)];

@@ -35,6 +35,8 @@ struct ObstacleSpec {
   double radius = 0.0;         ///< m, cylinder and sphere
   double z_min = 0.0;          ///< m, cylinder bottom
   double z_max = 0.0;          ///< m, cylinder top
+  /// m, a cylinder's [bottom, top] when the file gives no `z`: taller than any flight.
+  static constexpr double kDefaultCylinderBottom = -1000.0, kDefaultCylinderTop = 1000.0;
   Vec3 size = Vec3::Zero();    ///< m, box edge lengths (axis-aligned)
   std::shared_ptr<const MeshGeometry> mesh;  ///< mesh: the triangles about `center` (shared by copies)
   MotionSpec motion;

@@ -10,9 +10,9 @@
 #include <exception>
 #include <filesystem>
 #include <mutex>
-#include <thread>
 #include <vector>
 
+#include "starling/common/work_pool.hpp"
 #include "starling/render/image.hpp"
 
 namespace starling::render {
@@ -53,7 +53,7 @@ class PngWriter {
   bool closing_ = false;
   std::size_t written_ = 0;
   std::exception_ptr error_;
-  std::thread worker_;
+  WorkerThreads worker_;  // last: it starts once everything it uses exists
 };
 
 }  // namespace starling::render
