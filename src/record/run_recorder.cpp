@@ -1,5 +1,7 @@
 #include "starling/record/run_recorder.hpp"
 
+#include <charconv>
+
 #include "starling/common/errors.hpp"
 #include "starling/common/number_format.hpp"
 #include "starling/metrics/run_schema.hpp"
@@ -12,6 +14,12 @@ namespace {
 void field(std::string& line, double v) {
   line += ',';
   append_double(line, v);  // +inf prints as "inf"
+}
+
+void append_index(std::string& line, std::size_t i) {
+  char buf[24];
+  const auto [end, ec] = std::to_chars(buf, buf + sizeof buf, i);
+  line.append(buf, end);
 }
 
 }  // namespace
@@ -44,8 +52,7 @@ RunRecorder::RunRecorder(const std::filesystem::path& dir, const Scenario& scena
   metrics_->write(schema::header(schema::metrics_columns()) + "\n");
 }
 
-std::string RunRecorder::trajectory_rows(const Simulation& sim) {
-  std::string out;
+void RunRecorder::append_trajectory_rows(const Simulation& sim, std::string& out) {
   const auto uavs = sim.uavs();
   const auto modes = sim.modes();
   const auto flying = sim.flying();
@@ -53,7 +60,8 @@ std::string RunRecorder::trajectory_rows(const Simulation& sim) {
     if (!flying[i]) continue;  // a stopped UAV's rows end where it left the flight
     const UavState& u = uavs[i];
     append_double(out, sim.time());
-    out += ',' + std::to_string(i);
+    out += ',';
+    append_index(out, i);
     field(out, u.position.x());
     field(out, u.position.y());
     field(out, u.position.z());
@@ -64,13 +72,14 @@ std::string RunRecorder::trajectory_rows(const Simulation& sim) {
     out += kModeNames[static_cast<std::size_t>(modes[i])];
     out += '\n';
   }
-  return out;
 }
 
 void RunRecorder::record(const Simulation& sim) {
   if (!trajectory_) return;
   const double t = sim.time();
-  trajectory_->write(trajectory_rows(sim));
+  line_.clear();
+  append_trajectory_rows(sim, line_);
+  trajectory_->write(line_);
 
   line_.clear();
   append_double(line_, t);
@@ -84,7 +93,9 @@ void RunRecorder::record(const Simulation& sim) {
   for (std::size_t k = 0; k < scenario_.obstacles.size(); ++k) {
     const ObstacleRow row = obstacle_row(sim, k);
     append_double(line_, t);
-    line_ += ',' + std::to_string(k) + ',';
+    line_ += ',';
+    append_index(line_, k);
+    line_ += ',';
     line_ += kShapeNames[static_cast<std::size_t>(scenario_.obstacles[k].shape)];
     for (int d = 0; d < 3; ++d) field(line_, row.center[d]);
     field(line_, row.radius);

@@ -13,9 +13,19 @@ bool NeighbourLists::begin_step(std::span<const Vec3> points) {
   assert(points.size() == lists_.size());
   points_ = points;
   bool stale = built_at_.size() != points.size();
-  const double half = 0.5 * skin_ * (1.0 - 1e-9);  // below skin / 2: rounding cannot lose a pair at the edge
-  const double limit2 = half * half;
-  for (std::size_t i = 0; !stale && i < points.size(); ++i) stale = (points[i] - built_at_[i]).squaredNorm() > limit2;
+  if (!stale && !points.empty()) {
+    // For any common shift c, a pair's distance has changed by at most
+    // |d_i - d_j| <= |d_i - c| + |d_j - c| (d: the moves since the build), so
+    // the lists hold while every move less the mean move stays below skin / 2:
+    // a flock that flies on together keeps its lists.
+    Vec3 mean = Vec3::Zero();
+    for (std::size_t i = 0; i < points.size(); ++i) mean += points[i] - built_at_[i];
+    mean /= static_cast<double>(points.size());
+    const double half = 0.5 * skin_ * (1.0 - 1e-9);  // below skin / 2: rounding cannot lose a pair at the edge
+    const double limit2 = half * half;
+    for (std::size_t i = 0; !stale && i < points.size(); ++i)
+      stale = (points[i] - built_at_[i] - mean).squaredNorm() > limit2;
+  }
   if (!stale) return false;
   built_at_.assign(points.begin(), points.end());
   grid_.build(built_at_);

@@ -56,6 +56,12 @@ CollisionWorld::CollisionWorld(const std::vector<ObstacleSpec>& obstacles, int u
   // insertions cost O(n) each (1.3 s for murmuration), and immediate pairing
   // would pair every proxy with all the others piled up there.
   w.broadphase.m_deferedcollide = true;
+  // A UAV moves further in a step than the broadphase's 5-cm leaf margin, so
+  // without prediction every UAV's leaf is taken out of the tree and put back
+  // every step (murmuration: a fifth of the run). A leaf stretched two moves
+  // ahead holds for a few steps; the wider leaves only add candidate pairs,
+  // which the exact narrowphase discards (outputs byte-identical).
+  w.broadphase.setVelocityPrediction(2.0);
   w.specs = obstacles;
   w.uav_shape.setUnscaledRadius(body_radius);
   if (ray_mesh_tolerance > 0.0) {

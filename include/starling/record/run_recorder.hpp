@@ -32,13 +32,14 @@ class RunRecorder {
   /// Writes summary.json, timing.json and scenario.yaml and moves every file into place.
   void finish(const nlohmann::ordered_json& summary, const nlohmann::ordered_json& timing);
 
-  static std::string trajectory_rows(const Simulation& sim);
+  /// Appends the trajectory rows of the simulation's current state to `out`.
+  static void append_trajectory_rows(const Simulation& sim, std::string& out);
 
  private:
   std::filesystem::path dir_;
   const Scenario& scenario_;
   std::optional<AtomicFile> trajectory_, leader_, obstacles_, metrics_;
-  std::string line_;
+  std::string line_;  // reused: its capacity stays, so a sample does not reallocate
 };
 
 }  // namespace starling

@@ -1,8 +1,9 @@
 #pragma once
 // Verlet neighbour lists: who is within `radius` of whom, step after step,
 // without searching the grid at every step. Each point keeps the ids within
-// radius + skin found at the last build; while no point has moved more than
-// skin / 2 since then, every pair within `radius` is still in those lists,
+// radius + skin found at the last build; while no point's move since then
+// differs from the mean move by more than skin / 2, no pair's distance has
+// changed by more than the skin, so every pair within `radius` is still there,
 // so a query only filters its list by the exact distance. The result is the
 // same as NeighbourGrid::query's (same ids, ascending, same distance test),
 // so outputs do not depend on when the lists were rebuilt.

@@ -51,5 +51,40 @@ TEST(NeighbourLists, AnswerAsTheGridDoesAtEveryStepWhileThePointsMove) {
   }
 }
 
+/// A flock flying on together: every point moves 3 per step (more than the
+/// skin) plus a small move of its own. Only the moves relative to the mean
+/// can change a pair's distance, so the lists hold for many steps, and still
+/// answer as the grid does at every step.
+TEST(NeighbourLists, AFlockFlyingOnTogetherKeepsItsLists) {
+  constexpr double radius = 15.0, skin = 2.0;
+  Rng rng(5, 8);
+  std::vector<Vec3> pts, own;
+  for (int i = 0; i < 300; ++i) {
+    pts.emplace_back(rng.uniform(-40, 40), rng.uniform(-40, 40), rng.uniform(-10, 10));
+    own.emplace_back(Vec3(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1)).normalized());
+  }
+  const Vec3 common(2.4, -1.8, 0.0);  // 3 per step
+  NeighbourLists lists(radius, skin, pts.size(), 8);
+  NeighbourGrid grid(radius);
+  std::vector<int> got, want;
+  int rebuilds = 0;
+  for (int step = 0; step < 40; ++step) {
+    // Own moves of 0.05 per step: relative drift reaches skin / 2 = 1 after about 20 steps.
+    for (std::size_t i = 0; i < pts.size(); ++i) pts[i] += common + 0.05 * own[i];
+    if (lists.begin_step(pts)) {
+      ++rebuilds;
+      for (std::size_t i = 0; i < pts.size(); ++i) lists.refill(i);
+    }
+    grid.build(pts);
+    for (std::size_t i = 0; i < pts.size(); ++i) {
+      lists.query(i, got);
+      grid.query(static_cast<int>(i), radius, want);
+      ASSERT_EQ(got, want) << "point " << i << " at step " << step;
+    }
+  }
+  EXPECT_GE(rebuilds, 2);  // the first build, and at least one as the own moves add up
+  EXPECT_LE(rebuilds, 3);  // not every step, as the move alone (3 > skin) would ask
+}
+
 }  // namespace
 }  // namespace starling
