@@ -47,6 +47,21 @@ std::unique_ptr<btTriangleMesh> make_triangle_mesh(const MeshGeometry& g) {
 }  // namespace
 
 
+void world_internal::near_callback_of_overlapping_bounds(btBroadphasePair& pair, btCollisionDispatcher& dispatcher,
+                                                         const btDispatcherInfo& info) {
+  const btBroadphaseProxy& a = *pair.m_pProxy0;
+  const btBroadphaseProxy& b = *pair.m_pProxy1;
+  if (TestAabbAgainstAabb2(a.m_aabbMin, a.m_aabbMax, b.m_aabbMin, b.m_aabbMax)) {
+    btCollisionDispatcher::defaultNearCallback(pair, dispatcher, info);
+    return;
+  }
+  if (!pair.m_algorithm) return;
+  thread_local btManifoldArray manifolds;
+  manifolds.resize(0);
+  pair.m_algorithm->getAllContactManifolds(manifolds);
+  for (int k = 0; k < manifolds.size(); ++k) manifolds[k]->clearManifold();
+}
+
 CollisionWorld::CollisionWorld(const std::vector<ObstacleSpec>& obstacles, int uav_count, double body_radius,
                                double safety_margin, double ray_mesh_tolerance, std::optional<double> ground)
     : impl_(std::make_unique<Impl>()) {
@@ -59,9 +74,11 @@ CollisionWorld::CollisionWorld(const std::vector<ObstacleSpec>& obstacles, int u
   // A UAV moves further in a step than the broadphase's 5-cm leaf margin, so
   // without prediction every UAV's leaf is taken out of the tree and put back
   // every step (murmuration: a fifth of the run). A leaf stretched two moves
-  // ahead holds for a few steps; the wider leaves only add candidate pairs,
-  // which the exact narrowphase discards (outputs byte-identical).
+  // ahead holds for a few steps. The wider leaves only add candidate pairs;
+  // the near callback skips those whose bounds are apart, before the
+  // narrowphase (outputs byte-identical).
   w.broadphase.setVelocityPrediction(2.0);
+  w.dispatcher.setNearCallback(world_internal::near_callback_of_overlapping_bounds);
   w.specs = obstacles;
   w.uav_shape.setUnscaledRadius(body_radius);
   if (ray_mesh_tolerance > 0.0) {

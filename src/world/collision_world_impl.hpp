@@ -36,6 +36,14 @@ inline int obstacle_tag(int index) { return -(index + 1); }
 
 inline btVector3 to_bt(const Vec3& v) { return {v.x(), v.y(), v.z()}; }
 
+/// Bullet's near callback, run only for pairs whose bounds (each object's
+/// AABB grown by the contact threshold) overlap now. The broadphase's leaves
+/// are stretched ahead of the UAVs (velocity prediction), so its pairs are a
+/// superset; a pair whose bounds are apart can have no contact, and its
+/// manifolds are emptied as the narrowphase would have emptied them.
+void near_callback_of_overlapping_bounds(btBroadphasePair& pair, btCollisionDispatcher& dispatcher,
+                                         const btDispatcherInfo& info);
+
 }  // namespace world_internal
 
 struct CollisionWorld::Impl {
