@@ -28,6 +28,7 @@ Metrics compute_metrics(const MetricsInput& in, std::vector<double>& per_obstacl
 Metrics compute_metrics(const MetricsInput& in, std::vector<double>& per_obstacle_clearance, MetricsScratch& scratch) {
   place_obstacles(in, scratch);
   clearances(in, scratch, 0, in.uavs.size(), scratch.all);
+  remember_seeds(scratch.all, scratch);
   return finish_metrics(in, scratch.all, per_obstacle_clearance, scratch);
 }
 
@@ -35,48 +36,104 @@ void place_obstacles(const MetricsInput& in, MetricsScratch& scratch) {
   const std::size_t obstacle_count = in.obstacles.size();
   scratch.centers.resize(obstacle_count);
   scratch.half.resize(obstacle_count);
+  scratch.seed_uav.resize(obstacle_count, -1);
+  scratch.seed.resize(obstacle_count);
   for (std::size_t k = 0; k < obstacle_count; ++k) {
     scratch.centers[k] = in.obstacles[k].center_at(in.t);
     scratch.half[k] = in.obstacles[k].half_extents();
+    const int u = scratch.seed_uav[k];
+    scratch.seed[k] = u >= 0 && static_cast<std::size_t>(u) < in.uavs.size()
+                          ? in.obstacles[k].signed_distance_from(in.uavs[static_cast<std::size_t>(u)].position,
+                                                                 scratch.centers[k])
+                          : std::numeric_limits<double>::infinity();
   }
 }
 
-void clearances(const MetricsInput& in, const MetricsScratch& placed, std::size_t begin, std::size_t end,
-                ClearanceBlock& out) {
+void remember_seeds(const ClearanceBlock& all, MetricsScratch& scratch) {
+  for (std::size_t k = 0; k < all.nearest_uav.size(); ++k)
+    if (all.nearest_uav[k] >= 0) scratch.seed_uav[k] = all.nearest_uav[k];
+}
+
+namespace {
+
+/// UAVs in groups of this many consecutive indices share one bounding box.
+constexpr std::size_t kClearanceGroup = 32;
+
+/// Exact minima without evaluating every (UAV, obstacle) distance: outside
+/// an obstacle's bounding box, the distance to the box is a lower bound of
+/// the signed distance, so a pair whose bound cannot lower the obstacle's
+/// minimum, the block's minimum or this UAV's virtual-zone test is skipped.
+/// The minima start from the seeds' distances, which some UAV has: they are
+/// upper bounds of the true minima, so a pair they let skip cannot be one.
+/// A group of UAVs first drops the obstacles that its own bounding box is too
+/// far from for any of them; minima only fall, so what the group drops every
+/// one of its UAVs would skip too.
+template <class UavAt>
+void clearances_of(const MetricsInput& in, const MetricsScratch& placed, std::size_t count, UavAt uav_at,
+                   ClearanceBlock& out) {
   const double inf = std::numeric_limits<double>::infinity();
   const std::size_t obstacle_count = in.obstacles.size();
-  out.per_obstacle.assign(obstacle_count, inf);
+  out.per_obstacle.assign(placed.seed.begin(), placed.seed.end());
+  out.nearest_uav.assign(obstacle_count, -1);
   out.min = inf;
+  for (const double d : placed.seed) out.min = std::min(out.min, d);
   out.virtual_zone_uavs = 0;
-  // Exact minima without evaluating every (UAV, obstacle) distance: outside
-  // an obstacle's bounding box, the distance to the box is a lower bound of
-  // the signed distance, so a pair whose bound cannot lower the obstacle's
-  // minimum, the block's minimum or this UAV's virtual-zone test is skipped.
   const std::vector<Vec3>& centers = placed.centers;
   const std::vector<Vec3>& half = placed.half;
-  for (std::size_t i = begin; i < end; ++i) {
-    const Vec3& p = in.uavs[i].position;
-    double nearest = inf;
-    for (std::size_t k = 0; k < obstacle_count; ++k) {
-      const double box2 = ((p - centers[k]).cwiseAbs() - half[k]).cwiseMax(0.0).squaredNorm();
-      if (box2 > 0.0) {
-        double needed = std::max(out.per_obstacle[k], out.min);
-        if (nearest >= in.virtual_zone_clearance) needed = std::max(needed, in.virtual_zone_clearance);
-        // Skip when the box distance exceeds `needed` (with slack for rounding): it cannot matter.
-        if (needed <= 0.0 || box2 > needed * needed * (1.0 + 1e-9)) continue;
-      }
-      const double d = in.obstacles[k].signed_distance_from(p, centers[k]);
-      out.per_obstacle[k] = std::min(out.per_obstacle[k], d);
-      nearest = std::min(nearest, d);
-      out.min = std::min(out.min, d);
+  const double zone = in.virtual_zone_clearance;
+  for (std::size_t g = 0; g < count; g += kClearanceGroup) {
+    const std::size_t g_end = std::min(count, g + kClearanceGroup);
+    Vec3 lo = Vec3::Constant(inf), hi = Vec3::Constant(-inf);
+    for (std::size_t u = g; u < g_end; ++u) {
+      const Vec3& p = in.uavs[uav_at(u)].position;
+      lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
     }
-    if (nearest < in.virtual_zone_clearance) ++out.virtual_zone_uavs;
+    const Vec3 g_center = 0.5 * (lo + hi), g_half = 0.5 * (hi - lo);
+    out.relevant.clear();
+    for (std::size_t k = 0; k < obstacle_count; ++k) {
+      const double bound2 = ((g_center - centers[k]).cwiseAbs() - (half[k] + g_half)).cwiseMax(0.0).squaredNorm();
+      const double needed = std::max({out.per_obstacle[k], out.min, zone});
+      if (bound2 > 0.0 && (needed <= 0.0 || bound2 > needed * needed * (1.0 + 1e-9))) continue;
+      out.relevant.push_back(static_cast<int>(k));
+    }
+    for (std::size_t u = g; u < g_end; ++u) {
+      const std::size_t i = uav_at(u);
+      const Vec3& p = in.uavs[i].position;
+      double nearest = inf;
+      for (const int kk : out.relevant) {
+        const auto k = static_cast<std::size_t>(kk);
+        const double box2 = ((p - centers[k]).cwiseAbs() - half[k]).cwiseMax(0.0).squaredNorm();
+        if (box2 > 0.0) {
+          double needed = std::max(out.per_obstacle[k], out.min);
+          if (nearest >= zone) needed = std::max(needed, zone);
+          // Skip when the box distance exceeds `needed` (with slack for rounding): it cannot matter.
+          if (needed <= 0.0 || box2 > needed * needed * (1.0 + 1e-9)) continue;
+        }
+        const double d = in.obstacles[k].signed_distance_from(p, centers[k]);
+        if (d < out.per_obstacle[k]) out.per_obstacle[k] = d, out.nearest_uav[k] = static_cast<int>(i);
+        nearest = std::min(nearest, d);
+        out.min = std::min(out.min, d);
+      }
+      if (nearest < zone) ++out.virtual_zone_uavs;
+    }
   }
+}
+
+}  // namespace
+
+void clearances(const MetricsInput& in, const MetricsScratch& placed, std::size_t begin, std::size_t end,
+                ClearanceBlock& out) {
+  clearances_of(in, placed, end - begin, [begin](std::size_t u) { return begin + u; }, out);
+}
+
+void clearances(const MetricsInput& in, const MetricsScratch& placed, std::span<const int> uavs, ClearanceBlock& out) {
+  clearances_of(in, placed, uavs.size(), [uavs](std::size_t u) { return static_cast<std::size_t>(uavs[u]); }, out);
 }
 
 void merge_clearances(ClearanceBlock& into, const ClearanceBlock& block) {
   for (std::size_t k = 0; k < into.per_obstacle.size(); ++k)
-    into.per_obstacle[k] = std::min(into.per_obstacle[k], block.per_obstacle[k]);
+    if (block.per_obstacle[k] < into.per_obstacle[k])
+      into.per_obstacle[k] = block.per_obstacle[k], into.nearest_uav[k] = block.nearest_uav[k];
   into.min = std::min(into.min, block.min);
   into.virtual_zone_uavs += block.virtual_zone_uavs;
 }

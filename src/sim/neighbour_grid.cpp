@@ -40,6 +40,11 @@ void NeighbourGrid::build(std::span<const Vec3> points) {
   cell_start_.push_back(static_cast<std::uint32_t>(entries_.size()));
 }
 
+void NeighbourGrid::ids_in_cell_order(std::vector<int>& out) const {
+  out.resize(entries_.size());
+  for (std::size_t e = 0; e < entries_.size(); ++e) out[e] = entries_[e].id;
+}
+
 namespace {
 
 /// Merges the ascending runs out[bounds[r], bounds[r + 1]) into one ascending

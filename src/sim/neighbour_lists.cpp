@@ -29,6 +29,7 @@ bool NeighbourLists::begin_step(std::span<const Vec3> points) {
   if (!stale) return false;
   built_at_.assign(points.begin(), points.end());
   grid_.build(built_at_);
+  grid_.ids_in_cell_order(order_);
   return true;
 }
 

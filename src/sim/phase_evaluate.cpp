@@ -38,14 +38,22 @@ void evaluate(const Model& m, State& s, Workspace& w) {
   in.min_uav_distance = *std::min_element(w.nearest.begin(), w.nearest.end());
   in.virtual_zone_clearance = m.scenario.virtual_zone_clearance;
   // The clearances, the metrics' one O(UAVs x obstacles) part, in blocks of a
-  // fixed size on the pool; minima and counts are exact whatever the split.
+  // fixed size on the pool; minima and counts are exact whatever the split and
+  // the order. The UAVs go in the neighbour grid's cell order, so nearby ones
+  // share a block and skip far obstacles together; once UAVs have stopped,
+  // in.uavs holds the flying ones only, and they go in id order.
   place_obstacles(in, w.metrics);
   const std::size_t n = in.uavs.size(), blocks = (n + kClearanceBlock - 1) / kClearanceBlock;
   if (w.clearance_blocks.size() < blocks) w.clearance_blocks.resize(blocks);
+  const std::span<const int> order = w.neighbours.build_order();
+  const bool by_place = !s.any_stopped && order.size() == n;
   w.parallel.for_each(blocks, [&](std::size_t b, Scratch&) {
-    clearances(in, w.metrics, b * kClearanceBlock, std::min(n, (b + 1) * kClearanceBlock), w.clearance_blocks[b]);
+    const std::size_t begin = b * kClearanceBlock, end = std::min(n, (b + 1) * kClearanceBlock);
+    if (by_place) clearances(in, w.metrics, order.subspan(begin, end - begin), w.clearance_blocks[b]);
+    else clearances(in, w.metrics, begin, end, w.clearance_blocks[b]);
   });
   for (std::size_t b = 1; b < blocks; ++b) merge_clearances(w.clearance_blocks[0], w.clearance_blocks[b]);
+  remember_seeds(w.clearance_blocks[0], w.metrics);
   s.metrics = finish_metrics(in, w.clearance_blocks[0], s.obstacle_clearance, w.metrics);
 }
 

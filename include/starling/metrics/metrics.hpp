@@ -55,11 +55,19 @@ struct ClearanceBlock {
   std::vector<double> per_obstacle;
   double min = 0.0;
   int virtual_zone_uavs = 0;
+  std::vector<int> nearest_uav;  ///< per obstacle: the UAV (index into in.uavs) of per_obstacle, -1 for the seed's
+  std::vector<int> relevant;     ///< scratch: the obstacles a group of nearby UAVs must test
 };
 
 /// Buffers of compute_metrics, kept by the caller so a step allocates nothing.
+/// They also carry the search's seeds from one call to the next: per obstacle,
+/// the UAV nearest to it last time, whose distance now is an upper bound of
+/// the minimum that lets the others skip it. Seeds change only the work, never
+/// a result.
 struct MetricsScratch {
   std::vector<Vec3> velocities, centers, half;
+  std::vector<int> seed_uav;  ///< per obstacle, an index into in.uavs; -1 (or out of range): none
+  std::vector<double> seed;   ///< per obstacle, that UAV's signed distance now (+inf without one)
   ClearanceBlock all;
 };
 Metrics compute_metrics(const MetricsInput& in, std::vector<double>& per_obstacle_clearance, MetricsScratch& scratch);
@@ -70,7 +78,13 @@ Metrics compute_metrics(const MetricsInput& in, std::vector<double>& per_obstacl
 void place_obstacles(const MetricsInput& in, MetricsScratch& scratch);
 void clearances(const MetricsInput& in, const MetricsScratch& placed, std::size_t begin, std::size_t end,
                 ClearanceBlock& out);
+/// The same for the UAVs `uavs` (indices into in.uavs, in any order). Given in
+/// an order that keeps nearby UAVs together (a grid's cell order), whole groups
+/// skip the obstacles they are far from; the result is the same in any order.
+void clearances(const MetricsInput& in, const MetricsScratch& placed, std::span<const int> uavs, ClearanceBlock& out);
 void merge_clearances(ClearanceBlock& into, const ClearanceBlock& block);
+/// Keeps the merged block's nearest UAVs as the seeds of the next call.
+void remember_seeds(const ClearanceBlock& all, MetricsScratch& scratch);
 Metrics finish_metrics(const MetricsInput& in, const ClearanceBlock& all, std::vector<double>& per_obstacle_clearance,
                        MetricsScratch& scratch);
 

@@ -23,6 +23,9 @@ class NeighbourGrid {
   void build(std::span<const Vec3> points);
   /// Ids j != i with |p_j - p_i| <= radius (radius <= max_radius), ascending.
   void query(int i, double radius, std::vector<int>& out) const;
+  /// Every id, cell by cell (points of one cell, and of neighbouring cells
+  /// along the last axis, next to each other).
+  void ids_in_cell_order(std::vector<int>& out) const;
 
  private:
   struct Entry {

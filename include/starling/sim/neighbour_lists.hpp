@@ -30,6 +30,9 @@ class NeighbourLists {
   void refill(std::size_t i);
   /// Ids j != i with |p_j - p_i| <= radius, ascending.
   void query(std::size_t i, std::vector<int>& out) const;
+  /// Every id in the grid's cell order at the last build: nearby points
+  /// together (less so as they move on), for work that groups points by place.
+  std::span<const int> build_order() const { return order_; }
 
  private:
   double radius_, skin_;
@@ -37,6 +40,7 @@ class NeighbourLists {
   std::span<const Vec3> points_;
   std::vector<Vec3> built_at_;  // positions at the last build; empty before the first
   std::vector<std::vector<int>> lists_;
+  std::vector<int> order_;
 };
 
 }  // namespace starling

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <limits>
 
 #include "starling/common/rng.hpp"
@@ -127,6 +129,33 @@ TEST(Metrics, ClearancesEqualTheBruteForceMinimaOverEveryPair) {
   EXPECT_EQ(b.min_obstacle_clearance, want_min);
   EXPECT_EQ(per_blocks, want_per);
   EXPECT_EQ(b.virtual_zone_uavs, want_zone);
+
+  // Seeded by an earlier call at other positions (the step reuses its scratch),
+  // one seed out of range, and the UAVs in another order (sorted by x, so the
+  // groups are places): still the brute-force minima.
+  std::vector<UavState> earlier = uavs;
+  for (UavState& u : earlier) u.position += Vec3(rng.uniform(-20, 20), rng.uniform(-20, 20), rng.uniform(-5, 5));
+  MetricsInput before = in;
+  before.uavs = earlier;
+  MetricsScratch reused;
+  place_obstacles(before, reused);
+  ClearanceBlock first;
+  clearances(before, reused, 0, earlier.size(), first);
+  remember_seeds(first, reused);
+  reused.seed_uav[1] = 100000;
+  place_obstacles(in, reused);
+  std::vector<int> by_x(uavs.size());
+  for (std::size_t i = 0; i < by_x.size(); ++i) by_x[i] = static_cast<int>(i);
+  std::sort(by_x.begin(), by_x.end(), [&](int a, int c) {
+    return uavs[static_cast<std::size_t>(a)].position.x() < uavs[static_cast<std::size_t>(c)].position.x();
+  });
+  ClearanceBlock seeded;
+  clearances(in, reused, by_x, seeded);
+  std::vector<double> per_seeded;
+  const Metrics c = finish_metrics(in, seeded, per_seeded, reused);
+  EXPECT_EQ(c.min_obstacle_clearance, want_min);
+  EXPECT_EQ(per_seeded, want_per);
+  EXPECT_EQ(c.virtual_zone_uavs, want_zone);
 }
 
 }  // namespace
