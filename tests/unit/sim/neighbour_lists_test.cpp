@@ -7,6 +7,24 @@
 namespace starling {
 namespace {
 
+/// One step of the lists at `pts`, checked against the grid for every point;
+/// returns 1 if the lists were rebuilt.
+int step_and_compare(NeighbourLists& lists, NeighbourGrid& grid, double radius, const std::vector<Vec3>& pts,
+                     int step) {
+  const bool rebuilt = lists.begin_step(pts);
+  if (rebuilt)
+    for (std::size_t i = 0; i < pts.size(); ++i) lists.refill(i);
+  grid.build(pts);
+  std::vector<int> got, want;
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    lists.query(i, got);
+    grid.query(static_cast<int>(i), radius, want);
+    EXPECT_EQ(got, want) << "point " << i << " at step " << step;
+    if (got != want) return rebuilt;  // one report per step is enough
+  }
+  return rebuilt;
+}
+
 /// Points flying random headings at up to `speed` per step, some in pairs at
 /// exactly the query radius: the lists must answer as the grid does at every
 /// step, whether or not they were rebuilt.
@@ -31,21 +49,11 @@ TEST(NeighbourLists, AnswerAsTheGridDoesAtEveryStepWhileThePointsMove) {
     vel[1] = vel[0];
     NeighbourLists lists(radius, skin, pts.size(), 8);
     NeighbourGrid grid(radius);
-    std::vector<int> got, want;
     int rebuilds = 0;
     for (int step = 0; step < 40; ++step) {
       for (std::size_t i = 0; i < pts.size(); ++i) pts[i] += speed * vel[i].normalized();
-      if (lists.begin_step(pts)) {
-        ++rebuilds;
-        for (std::size_t i = 0; i < pts.size(); ++i) lists.refill(i);
+      rebuilds += step_and_compare(lists, grid, radius, pts, step);
       }
-      grid.build(pts);
-      for (std::size_t i = 0; i < pts.size(); ++i) {
-        lists.query(i, got);
-        grid.query(static_cast<int>(i), radius, want);
-        ASSERT_EQ(got, want) << "point " << i << " at step " << step;
-      }
-    }
     EXPECT_GE(rebuilds, c.min_rebuilds);
     EXPECT_LE(rebuilds, c.max_rebuilds);
   }
@@ -66,21 +74,11 @@ TEST(NeighbourLists, AFlockFlyingOnTogetherKeepsItsLists) {
   const Vec3 common(2.4, -1.8, 0.0);  // 3 per step
   NeighbourLists lists(radius, skin, pts.size(), 8);
   NeighbourGrid grid(radius);
-  std::vector<int> got, want;
   int rebuilds = 0;
   for (int step = 0; step < 40; ++step) {
     // Own moves of 0.05 per step: relative drift reaches skin / 2 = 1 after about 20 steps.
     for (std::size_t i = 0; i < pts.size(); ++i) pts[i] += common + 0.05 * own[i];
-    if (lists.begin_step(pts)) {
-      ++rebuilds;
-      for (std::size_t i = 0; i < pts.size(); ++i) lists.refill(i);
-    }
-    grid.build(pts);
-    for (std::size_t i = 0; i < pts.size(); ++i) {
-      lists.query(i, got);
-      grid.query(static_cast<int>(i), radius, want);
-      ASSERT_EQ(got, want) << "point " << i << " at step " << step;
-    }
+    rebuilds += step_and_compare(lists, grid, radius, pts, step);
   }
   EXPECT_GE(rebuilds, 2);  // the first build, and at least one as the own moves add up
   EXPECT_LE(rebuilds, 3);  // not every step, as the move alone (3 > skin) would ask
