@@ -11,6 +11,7 @@
 #include "starling/control/external.hpp"
 #include "starling/record/run_recorder.hpp"
 #include "starling/record/run_scenario.hpp"
+#include "starling/record/session_checkpoint.hpp"
 #include "starling/sim/simulation.hpp"
 
 namespace starling::python {
@@ -300,6 +301,19 @@ class PySimulation {
       throw py::index_error("UAV " + std::to_string(uav) + ": expected an id 0 to " + std::to_string(uav_count() - 1));
   }
 
+  std::shared_ptr<const SessionCheckpoint> snapshot() {
+    check_open("snapshot()");
+    return std::make_shared<const SessionCheckpoint>(run_->checkpoint());
+  }
+
+  void restore(const SessionCheckpoint& checkpoint) {
+    check_open("restore()");
+    py::gil_scoped_release release;
+    run_->restore(checkpoint);
+  }
+
+  std::uint64_t state_hash() { return sim().state_hash(); }
+
  private:
   void check_open(const char* what) const {
     if (run_->finished()) throw std::runtime_error(std::string(what) + ": the run is finished (run() was called)");
@@ -315,6 +329,16 @@ class PySimulation {
 };
 
 void bind_simulation(py::module_& m) {
+  py::class_<SessionCheckpoint, std::shared_ptr<SessionCheckpoint>>(
+      m, "SimulationState",
+      "A copy of a Simulation's state and run statistics, from snapshot(); restore() puts it back")
+      .def_property_readonly("step_index", [](const SessionCheckpoint& c) { return c.state.step; })
+      .def_property_readonly(
+          "hash", [](const SessionCheckpoint& c) { return state_hash(c.state); },
+          "the state's hash (XXH3 over every field), as Simulation.state_hash() gives it")
+      .def("__repr__", [](const SessionCheckpoint& c) {
+        return "<starling.SimulationState at step " + std::to_string(c.state.step) + ">";
+      });
   py::class_<PySimulation>(m, "_Simulation")
       .def(py::init([](const ScenarioHandle& s, int threads) {
              try {  // setting up can refuse the scenario too (a swarm that does not fit its initial box)
@@ -344,7 +368,10 @@ void bind_simulation(py::module_& m) {
       .def("rays", &PySimulation::rays, py::arg("uav"))
       .def("observations", &PySimulation::observations)
       .def("set_commands", &PySimulation::set_commands, py::arg("u"))
-      .def("commands", &PySimulation::commands);
+      .def("commands", &PySimulation::commands)
+      .def("snapshot", &PySimulation::snapshot)
+      .def("restore", &PySimulation::restore, py::arg("state"))
+      .def("state_hash", &PySimulation::state_hash);
 }
 
 }  // namespace starling::python

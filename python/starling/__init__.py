@@ -16,6 +16,7 @@ from ._starling import (
     Scenario,
     ScenarioError,
     SimulationFault,
+    SimulationState,
     __version__,
 )
 from .scenario import load_scenario
@@ -25,5 +26,5 @@ from . import env
 
 __all__ = [
     "RUN_FORMAT_VERSION", "InputError", "OutputError", "RunDirError", "Scenario", "ScenarioError", "SimulationFault",
-    "Simulation", "Run", "load_scenario", "read_run", "env", "__version__",
+    "Simulation", "SimulationState", "Run", "load_scenario", "read_run", "env", "__version__",
 ]

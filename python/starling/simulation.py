@@ -37,7 +37,9 @@ class Simulation(_starling._Simulation):
     steps to the end, writes the files of `starling run` when out is given, and
     returns the summary (summary.json as a dict). With controller="external",
     observations() gives what each UAV may decide from and set_commands(u) the
-    accelerations it flies (see docs/PYTHON.md).
+    accelerations it flies (see docs/PYTHON.md). snapshot() copies the state and
+    the run statistics, restore(state) goes back to it (not while recording),
+    and state_hash() fingerprints the state.
     """
 
     def __init__(self, scenario_or_path, seed=None, controller=None, sensor=None, threads=1):

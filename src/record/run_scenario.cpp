@@ -8,6 +8,7 @@
 #include "starling/common/progress_line.hpp"
 #include "starling/metrics/summary.hpp"
 #include "starling/record/run_recorder.hpp"
+#include "starling/record/session_checkpoint.hpp"
 #include "starling/sim/simulation.hpp"
 
 namespace starling {
@@ -111,6 +112,16 @@ void RunSession::record_to(const std::filesystem::path& dir, bool force, bool re
 }
 
 bool RunSession::recording() const { return recorder_ != nullptr; }
+
+SessionCheckpoint RunSession::checkpoint() const { return {sim_->snapshot(), *stats_, fault_}; }
+
+void RunSession::restore(const SessionCheckpoint& checkpoint) {
+  if (recorder_) throw InputError("restore: the run is being recorded, and its files hold one run from its start");
+  if (finished_) throw InputError("restore: the run is finished");
+  sim_->restore(checkpoint.state);
+  *stats_ = checkpoint.stats;
+  fault_ = checkpoint.fault;
+}
 
 void RunSession::on_step(std::function<void(const Simulation&)> fn) {
   on_step_ = std::move(fn);

@@ -19,6 +19,7 @@ namespace starling {
 class MetricsSummary;
 class RunRecorder;
 class Simulation;
+struct SessionCheckpoint;
 
 struct RunOptions {
   /// Where the files go. Empty: nothing is written (the summary is still returned).
@@ -76,6 +77,12 @@ class RunSession {
   /// if recording (timing.json: wall time since construction, `threads`). At most once.
   RunResult finish(RunStatus status, std::string message, int threads);
   bool finished() const { return finished_; }
+  /// The state and the statistics now (session_checkpoint.hpp).
+  SessionCheckpoint checkpoint() const;
+  /// Goes back (or forth) to a checkpoint of this scenario. Refused (InputError)
+  /// while recording, whose files hold one run from its start, after finish(),
+  /// and for a checkpoint of another set-up.
+  void restore(const SessionCheckpoint& checkpoint);
 
  private:
   void observe();
