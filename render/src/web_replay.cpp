@@ -131,6 +131,7 @@ struct ReplaySamples {
   nlohmann::json obstacles = nlohmann::json::array();
 
   void add(const SceneSnapshot& s) {
+    if (times.empty()) paths.resize(s.obstacles.size());
     times.push_back(rounded(s.t, 1e-6));
     for (const UavView& u : s.uavs) {
       xyz.insert(xyz.end(), {u.position.x(), u.position.y(), u.position.z()});
@@ -141,7 +142,6 @@ struct ReplaySamples {
     }
     const Vec3 l = s.leader.value_or(Vec3::Zero());
     leader.insert(leader.end(), {static_cast<float>(l.x()), static_cast<float>(l.y()), static_cast<float>(l.z())});
-    paths.resize(s.obstacles.size());
     for (std::size_t o = 0; o < s.obstacles.size(); ++o) {
       const Vec3& c = s.obstacles[o].center;
       paths[o].insert(paths[o].end(), {static_cast<float>(c.x()), static_cast<float>(c.y()), static_cast<float>(c.z())});
@@ -190,7 +190,6 @@ WebReplayData encode_web_replay(const std::filesystem::path& run_dir, const WebR
   out.every = options.every > 0 ? options.every : automatic_every(uav_count, static_cast<long long>(metrics.rows()));
 
   ReplaySamples samples;
-  samples.paths.resize(sc.obstacles.size());
   SceneSnapshot s;
   for (long long k = 0; run.next(s); ++k) {
     ++out.recorded;
