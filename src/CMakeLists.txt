@@ -47,7 +47,7 @@ starling_layer(starling_sensing FOLDERS sensing
 starling_layer(starling_control FOLDERS control leader
   SOURCES control/collective_pattern.cpp control/evasion_pattern.cpp control/external.cpp
           control/leader_tracking.cpp control/local_following.cpp control/olfati_saber.cpp control/registry.cpp
-          control/rotation_latch.cpp control/starling_controller.cpp control/starling_params.cpp
+          control/rotation_latch.cpp control/safety_filter.cpp control/starling_controller.cpp control/starling_params.cpp
           control/topological_set.cpp leader/virtual_leader.cpp
   DEPENDS starling_sensing starling_vehicle
   PRIVATE PkgConfig::MUPARSER)

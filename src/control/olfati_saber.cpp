@@ -23,10 +23,12 @@ void OlfatiSaberParams::visit(ParamVisitor& v) {
   v.number("c2_gamma", c2_gamma, Bound::non_negative(), "1/s, navigation velocity gain");
   v.choice("gamma_form", gamma_form, kGammaFormNames,
            "A16: u_gamma = -c1 (q - q_L) - c2 (p - p_L) (linear) or -c1 sigma_1(q - q_L) - c2 (p - p_L) (sigma1)");
+  safety_filter.visit(v);
 }
 
-std::unique_ptr<Controller> OlfatiSaberParams::make(const ControllerContext&) const {
-  return std::make_unique<OlfatiSaberController>(*this);
+std::unique_ptr<Controller> OlfatiSaberParams::make(const ControllerContext& context) const {
+  return with_safety_filter(std::make_unique<OlfatiSaberController>(*this), safety_filter, context.vehicle,
+                            context.dt);
 }
 
 Decision OlfatiSaberController::decide(const DecisionInput& in, ControllerMemory&) const {  // stateless

@@ -23,6 +23,7 @@ void StarlingParams::apply_profile(std::string_view profile) {
   zone_reference = ZoneReference::surface;
   interaction = Interaction::metric;
   topological_neighbours = 7;
+  safety_filter = SafetyFilterParams{};
   if (profile == "literal") {
     geometry = PredictionGeometry::scope;
     prediction = PredictionVelocity::heading;
@@ -47,10 +48,12 @@ void StarlingParams::apply_profile(std::string_view profile) {
     if (profile == "safe") {
       // docs/MODEL.md, "The safe profile": evasion outweighs the flock, the
       // turn to the tangent is commanded at the vehicle's turn limit, and
-      // the flock's pull is that of the 7 nearest, not of everyone in range.
+      // the flock's pull is that of the 7 nearest, not of everyone in range,
+      // and the safety filter keeps every command one that can be undone.
       evasion_priority = true;
       c5 = 6.0;
       interaction = Interaction::topological;
+      safety_filter.enabled = true;
     }
   }
 }
@@ -112,10 +115,12 @@ void StarlingParams::visit(ParamVisitor& v) {
            "the topological_neighbours nearest within R (topological); separation from every one closer than d");
   v.integer("topological_neighbours", topological_neighbours, Bound::between(1, kMaxTopologicalNeighbours),
             "k of the topological interaction (starlings: 6-7, Ballerini et al. 2008)");
+  safety_filter.visit(v);
 }
 
 std::unique_ptr<Controller> StarlingParams::make(const ControllerContext& context) const {
-  return std::make_unique<StarlingController>(*this, context);
+  return with_safety_filter(std::make_unique<StarlingController>(*this, context), safety_filter, context.vehicle,
+                            context.dt);
 }
 
 }  // namespace starling

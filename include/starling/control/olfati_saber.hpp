@@ -13,6 +13,7 @@
 #include <string_view>
 
 #include "starling/control/controller_params.hpp"
+#include "starling/control/safety_filter.hpp"
 #include "starling/control/sigma_norm.hpp"
 
 namespace starling {
@@ -38,6 +39,7 @@ struct OlfatiSaberParams final : ControllerParams {
   double c1_gamma = 1.0;     ///< 1/s^2 (linear) or m/s^2 (sigma1), navigation position gain
   double c2_gamma = 2.0;     ///< 1/s, navigation velocity gain
   GammaForm gamma_form = GammaForm::linear;
+  SafetyFilterParams safety_filter;  ///< off by default: the baseline as published
 
   std::string_view type() const override { return "olfati_saber"; }
   std::unique_ptr<ControllerParams> clone() const override { return std::make_unique<OlfatiSaberParams>(*this); }

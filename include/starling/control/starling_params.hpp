@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "starling/control/controller_params.hpp"
+#include "starling/control/safety_filter.hpp"
 
 namespace starling {
 
@@ -119,6 +120,7 @@ struct StarlingParams final : ControllerParams {
   ZoneReference zone_reference = ZoneReference::surface;
   Interaction interaction = Interaction::metric;  ///< topological in the safe profile
   int topological_neighbours = 7;                 ///< k of the topological interaction
+  SafetyFilterParams safety_filter;               ///< on in the safe profile
 
   std::string_view type() const override { return "starling"; }
   std::unique_ptr<ControllerParams> clone() const override { return std::make_unique<StarlingParams>(*this); }

@@ -1,0 +1,84 @@
+#pragma once
+// A safety filter on any controller's acceleration command (docs/MODEL.md,
+// "The safety filter"): a gatekeeper with backup manoeuvres. The controller's
+// command is kept as long as, after flying it for one step, the UAV could
+// still turn away from every perceived obstacle with a hard turn flown at the
+// vehicle's own limits; otherwise the best hard turn is flown instead. The
+// turns are simulated with the vehicle's own instruction solver and
+// kinematics, so the filter never asks for what the airframe cannot do.
+// It sees only the DecisionInput: own state and obstacle estimates.
+
+#include <array>
+#include <memory>
+#include <optional>
+
+#include "starling/config/param_visitor.hpp"
+#include "starling/control/controller.hpp"
+#include "starling/vehicle/fixed_wing.hpp"
+
+namespace starling {
+
+struct SafetyFilterParams {
+  bool enabled = false;   ///< off in the paper presets, on in the starling `safe` profile
+  double margin = 1.0;    ///< m, kept between the body and an estimated obstacle surface
+  double horizon = 2.0;   ///< s, how far ahead a backup turn is simulated
+  double brake = 5.0;     ///< m/s^2, deceleration toward v_min during a backup turn
+
+  /// Keys `safety_filter`, `safety_filter_margin`, `safety_filter_horizon`, `safety_filter_brake`.
+  void visit(ParamVisitor& v);
+};
+
+/// A backup manoeuvre, flown from where it starts: turn at the load-factor
+/// limit to `turn` (rad, CCW) off the heading it started on and hold that
+/// heading, or (`circle`) keep turning toward sign(turn); slowing toward v_min
+/// or (`fast`) speeding up toward v_max at `brake`. Fast straight legs outrun
+/// a moving obstacle; a slow circle is the tightest a fixed wing can fly.
+struct Backup {
+  double turn = 0.0;
+  bool circle = false;
+  bool fast = false;
+};
+
+struct BackupChoice {
+  Backup backup;
+  double clearance = 0.0;  ///< m, its smallest clearance over the horizon
+  bool safe = false;       ///< clearance >= the floor asked for
+};
+
+/// What the filter decided at one step (tests and diagnostics).
+struct FilterVerdict {
+  bool in_reach = false;  ///< some estimate could be reached within the horizon
+  bool kept = true;       ///< the controller's command was flown
+  Backup backup;          ///< the manoeuvre flown instead, when not kept
+};
+
+/// s, about the step of a backup rollout (a whole number of model steps).
+inline constexpr double kRolloutStep = 0.05;
+
+class SafetyFilter {
+ public:
+  SafetyFilter(const SafetyFilterParams& params, const VehicleParams& vehicle, double dt);
+  /// The command to fly instead of `u` (only its horizontal part changes).
+  Vec3 filter(const DecisionInput& in, const Vec3& u, FilterVerdict* verdict = nullptr) const;
+  /// Smallest clearance (m, surface distance less body and margin) over the
+  /// horizon when `first` (if any) is flown for one step and then `backup`.
+  double backup_clearance(const DecisionInput& in, const Vec3* first, const Backup& backup) const;
+  /// The first backup, in the order of preference for a command `u`, whose
+  /// clearance after `first` is at least `floor`; if there is none, the one
+  /// with the largest clearance.
+  BackupChoice choose_backup(const DecisionInput& in, const Vec3& u, const Vec3* first, double floor) const;
+
+ private:
+  Vec3 backup_command(const UavState& s, double heading, const Backup& backup) const;
+
+  SafetyFilterParams p_;
+  VehicleParams vehicle_;
+  double dt_;          ///< s, the model step: the first step of a rollout
+  double rollout_dt_;  ///< s, the backup's steps: whole model steps, about kRolloutStep
+};
+
+/// `inner` itself when the filter is disabled, else `inner` with its commands filtered.
+std::unique_ptr<Controller> with_safety_filter(std::unique_ptr<Controller> inner, const SafetyFilterParams& params,
+                                               const VehicleParams& vehicle, double dt);
+
+}  // namespace starling

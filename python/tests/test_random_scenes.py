@@ -1,0 +1,49 @@
+"""scripts/random_scenes.py, the generator of the unseen scenes docs/RESULTS.md reports on:
+every scene it draws is one the simulator accepts and flies, the same seed draws the same
+scenes, and `report` summarises a sweep over them."""
+
+import csv
+import subprocess
+import sys
+
+from conftest import EXE, SOURCE
+
+SCRIPT = str(SOURCE / "scripts" / "random_scenes.py")
+
+
+def generate(out, *args):
+    subprocess.run([sys.executable, SCRIPT, "generate", "--out", str(out), *args], check=True, capture_output=True)
+    return sorted(out.glob("scene_*.yaml"))
+
+
+def test_every_generated_scene_loads_and_flies(tmp_path):
+    scenes = generate(tmp_path, "--count", "10", "--seed", "11", "--urban", "0.5")
+    assert len(scenes) == 10
+    rows = list(csv.DictReader(open(tmp_path / "scenes.csv")))
+    assert [r["scene"] + ".yaml" for r in rows] == [s.name for s in scenes]
+    assert any(r["ground"] for r in rows), "--urban 0.5 draws some urban scenes"
+    for scene in scenes:
+        subprocess.run([EXE, "run", str(scene), "--out", str(tmp_path / "runs" / scene.stem), "--quiet",
+                        "--set", "duration=0.5", "--threads", "1"], check=True, capture_output=True, text=True)
+
+
+def test_the_same_seed_draws_the_same_scenes(tmp_path):
+    a = generate(tmp_path / "a", "--count", "6", "--seed", "4")
+    b = generate(tmp_path / "b", "--count", "6", "--seed", "4")
+    assert [p.read_text() for p in a] == [p.read_text() for p in b]
+    c = generate(tmp_path / "c", "--count", "6", "--seed", "5")
+    assert [p.read_text() for p in a] != [p.read_text() for p in c]
+
+
+def test_report_summarises_a_sweep_over_the_scenes(tmp_path):
+    generate(tmp_path, "--count", "4", "--seed", "2")
+    sweep = (tmp_path / "sweep_filtered.yaml").read_text().replace("set:\n", "set:\n  duration: 0.5\n")
+    (tmp_path / "short.yaml").write_text(sweep)
+    runs = tmp_path / "filtered"
+    subprocess.run([EXE, "sweep", str(tmp_path / "short.yaml"), "--out", str(runs), "--jobs", "1", "--no-plots"],
+                   check=True, capture_output=True, text=True)
+    done = subprocess.run([sys.executable, SCRIPT, "report", str(tmp_path), str(runs / "runs.csv")],
+                          check=True, capture_output=True, text=True)
+    table = [line for line in done.stdout.splitlines() if line.startswith("| olfati_saber | safety_filter |")]
+    scenes = sum(int(line.split("|")[3].split(":")[1]) for line in table)
+    assert scenes == 4, done.stdout

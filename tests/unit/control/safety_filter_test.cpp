@@ -1,0 +1,170 @@
+// The gatekeeper safety filter (docs/MODEL.md, "The safety filter"), flown in
+// closed loop with the vehicle's own solver and kinematics against estimates
+// that move as the obstacles do.
+#include "starling/control/safety_filter.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <limits>
+#include <vector>
+
+#include "starling/control/olfati_saber.hpp"
+#include "starling/vehicle/fixed_wing.hpp"
+
+namespace starling {
+namespace {
+
+constexpr double kDt = 0.025;
+
+SafetyFilterParams enabled() {
+  SafetyFilterParams p;
+  p.enabled = true;
+  return p;
+}
+
+DecisionInput input(const UavState& s, std::span<const ObstacleEstimate> obstacles) {
+  DecisionInput in;
+  in.self.q = s.position;
+  in.self.p = velocity_vector(s);
+  in.self.V = s.V;
+  in.self.psi = s.psi;
+  in.self.hdot = s.hdot;
+  in.obstacles = obstacles;
+  return in;
+}
+
+ObstacleEstimate circle(const Vec2& centre, double radius, const Vec2& velocity = Vec2::Zero()) {
+  ObstacleEstimate o;
+  o.track_id = 0;
+  o.center = centre;
+  o.radius = radius;
+  o.velocity = velocity;
+  return o;
+}
+
+/// A nominal controller that flies at `goal` at full speed, whatever lies between.
+Vec3 seek(const UavState& s, const Vec2& goal, const VehicleParams& v) {
+  const Vec2 wanted = (goal - s.position.head<2>()).normalized() * v.v_max;
+  const Vec2 u = 2.0 * (wanted - velocity_vector(s).head<2>());
+  return {u.x(), u.y(), 0.0};
+}
+
+struct Flight {
+  double closest = std::numeric_limits<double>::infinity();  ///< m, smallest body-to-surface distance
+  int overridden = 0;                                         ///< steps the filter flew a backup
+};
+
+/// Flies `seconds` from `s` seeking `goal`, the obstacles moving on, with or without the filter.
+Flight fly(UavState s, std::vector<ObstacleEstimate> obstacles, const Vec2& goal, double seconds, bool filtered) {
+  const VehicleParams vehicle;
+  const SafetyFilter filter(enabled(), vehicle, kDt);
+  Flight f;
+  for (double t = 0.0; t < seconds; t += kDt) {
+    Vec3 u = seek(s, goal, vehicle);
+    if (filtered) {
+      FilterVerdict verdict;
+      u = filter.filter(input(s, obstacles), u, &verdict);
+      f.overridden += verdict.kept ? 0 : 1;
+    }
+    s = integrate(s, solve_instruction(s, u, vehicle), vehicle, kDt);
+    for (ObstacleEstimate& o : obstacles) o.center += kDt * o.velocity;
+    for (const ObstacleEstimate& o : obstacles)
+      f.closest = std::min(f.closest, (s.position.head<2>() - o.center).norm() - o.radius - vehicle.body_radius);
+  }
+  return f;
+}
+
+UavState heading_east(double V) { return {Vec3::Zero(), 0.0, V, 0.0}; }
+
+TEST(SafetyFilter, KeepsTheCommandWhenNothingIsInReach) {
+  const SafetyFilter filter(enabled(), VehicleParams{}, kDt);
+  const std::vector<ObstacleEstimate> far = {circle({200, 0}, 5)};
+  const Vec3 u(1, 2, 3);
+  FilterVerdict verdict;
+  EXPECT_EQ(filter.filter(input(heading_east(15), far), u, &verdict), u);
+  EXPECT_FALSE(verdict.in_reach);
+  EXPECT_TRUE(verdict.kept);
+}
+
+TEST(SafetyFilter, KeepsACommandThatFliesPastAnObstacle) {
+  const SafetyFilter filter(enabled(), VehicleParams{}, kDt);
+  // 10 m to the side, flying parallel to it: in reach, but no turn is needed.
+  const std::vector<ObstacleEstimate> beside = {circle({10, 13}, 3)};
+  FilterVerdict verdict;
+  const Vec3 u(0, 0, 0);
+  EXPECT_EQ(filter.filter(input(heading_east(15), beside), u, &verdict), u);
+  EXPECT_TRUE(verdict.in_reach);
+  EXPECT_TRUE(verdict.kept);
+}
+
+TEST(SafetyFilter, AUavSentIntoACylinderTurnsAwayInTime) {
+  // Straight at a cylinder whose surface is 12 m ahead, at full speed, goal behind it.
+  const std::vector<ObstacleEstimate> ahead = {circle({17, 0.3}, 5)};
+  const Flight unfiltered = fly(heading_east(15), ahead, {60, 0}, 4.0, false);
+  ASSERT_LT(unfiltered.closest, 0.0) << "the nominal controller must collide for this test to mean something";
+  const Flight filtered = fly(heading_east(15), ahead, {60, 0}, 4.0, true);
+  EXPECT_GT(filtered.closest, 0.0);
+  EXPECT_GT(filtered.overridden, 0);
+}
+
+TEST(SafetyFilter, AUavBetweenTwoWallsOfCirclesStaysOutOfBoth) {
+  // A corridor closed at its end by a row of circles, as a wall chain reports a face.
+  std::vector<ObstacleEstimate> wall;
+  for (int k = -6; k <= 6; ++k) wall.push_back(circle({25, 2.0 * k}, 1.0));
+  for (int k = 0; k < 8; ++k) wall.push_back(circle({25 - 2.0 * k, 12}, 1.0));
+  const Flight filtered = fly(heading_east(15), wall, {80, 0}, 6.0, true);
+  EXPECT_GT(filtered.closest, 0.0);
+}
+
+TEST(SafetyFilter, AMovingObstacleComingHeadOnIsAvoided) {
+  // Closing at 15 + 8 m/s, 20 m apart, the centre a little off the UAV's line.
+  const std::vector<ObstacleEstimate> threat = {circle({26, 1.0}, 4, {-8, 0})};
+  const Flight unfiltered = fly(heading_east(15), threat, {100, 0}, 3.0, false);
+  ASSERT_LT(unfiltered.closest, 0.0);
+  const Flight filtered = fly(heading_east(15), threat, {100, 0}, 3.0, true);
+  EXPECT_GT(filtered.closest, 0.0);
+}
+
+TEST(SafetyFilter, AUavInsideTheMarginMayLeaveButNotGoDeeper) {
+  const VehicleParams vehicle;
+  const SafetyFilter filter(enabled(), vehicle, kDt);
+  // Body 1 m from the surface, inside the 1-m margin (clearance -0.5 m).
+  const std::vector<ObstacleEstimate> o = {circle({0, -6.5}, 5)};
+  FilterVerdict verdict;
+  const Vec3 away(0, 20, 0);  // a turn to the left, away from the obstacle
+  EXPECT_EQ(filter.filter(input(heading_east(10), o), away, &verdict), away);
+  EXPECT_TRUE(verdict.kept);
+  const Vec3 toward(0, -40, 0);
+  const Vec3 flown = filter.filter(input(heading_east(10), o), toward, &verdict);
+  EXPECT_FALSE(verdict.kept);
+  EXPECT_GE(flown.y(), 0.0) << "the backup does not turn toward the obstacle";
+}
+
+TEST(SafetyFilter, LeavesTheVerticalCommandAlone) {
+  const SafetyFilter filter(enabled(), VehicleParams{}, kDt);
+  const std::vector<ObstacleEstimate> ahead = {circle({8, 0}, 3)};
+  FilterVerdict verdict;
+  const Vec3 flown = filter.filter(input(heading_east(15), ahead), Vec3(0, 0, 1.5), &verdict);
+  ASSERT_FALSE(verdict.kept);
+  EXPECT_EQ(flown.z(), 1.5);
+}
+
+TEST(SafetyFilter, WrapsAnyControllerAndIsOffByDefault) {
+  OlfatiSaberParams params;
+  ControllerContext context;
+  EXPECT_FALSE(params.safety_filter.enabled);
+  const auto plain = params.make(context);
+  params.safety_filter.enabled = true;
+  const auto filtered = params.make(context);
+  const std::vector<ObstacleEstimate> ahead = {circle({8, 0}, 3)};
+  DecisionInput in = input(heading_east(15), ahead);
+  in.leader = {{100, 0, 0}, {15, 0, 0}};  // the leader is behind the obstacle
+  const Decision a = plain->decide(in);
+  const Decision b = filtered->decide(in);
+  EXPECT_NE(a.u, b.u);
+  EXPECT_EQ(a.mode, b.mode);
+}
+
+}  // namespace
+}  // namespace starling
