@@ -37,10 +37,12 @@ contacts, and the unsafe scenes with what they contain. Python 3 standard librar
 
 import argparse
 import csv
+import json
 import math
 import os
 import pathlib
 import random
+import re
 import sys
 
 SAMPLE_DT = 0.1  # s, leader-path sampling for placement and checks
@@ -340,6 +342,58 @@ def report(args):
                   f"| {float(r['safety.min']):.3f} | {r['contacts.uavs_ever_in_obstacle_zone']} |")
 
 
+def scene_obstacles(path):
+    """The obstacles of a scene this script wrote, read back from its flow-style lines."""
+    obstacles = []
+    for line in open(path):
+        if line.startswith("  - {"):
+            o = json.loads(re.sub(r"([{,]\s*)(\w+):", r'\1"\2":', line.strip()[2:]))
+            if o["shape"] == "mesh":
+                o["_bounds"] = obj_bounds(path.parent / o["file"])
+            obstacles.append(o)
+    return obstacles
+
+
+def where_touched(o, p, t):
+    """Which part of the obstacle a UAV at p touches: side, above (its top) or below (its bottom)."""
+    c = centre_at(o, t)
+    if o["shape"] == "sphere":
+        rise = math.atan2(p[2] - c[2], math.hypot(p[0] - c[0], p[1] - c[1]))
+        return "above" if rise > math.pi / 4 else "below" if rise < -math.pi / 4 else "side"
+    if o["shape"] == "cylinder":
+        lo, hi = o["z"]
+    elif o["shape"] == "box":
+        lo, hi = c[2] - 0.5 * o["size"][2], c[2] + 0.5 * o["size"][2]
+    else:
+        lo, hi = c[2] + o["scale"] * o["_bounds"][0][2], c[2] + o["scale"] * o["_bounds"][1][2]
+    return "above" if p[2] > hi else "below" if p[2] < lo else "side"
+
+
+def explain(args):
+    """First contact of every UAV that touched an obstacle, from recorded runs of the scenes."""
+    counts, scenes = {}, []
+    for run in map(pathlib.Path, args.runs):
+        obstacles = scene_obstacles(pathlib.Path(args.scenes) / f"{run.name}.yaml")
+        first = {}
+        for r in csv.DictReader(open(run / "trajectory.csv")):
+            uav = r["id"]
+            if uav in first:
+                continue
+            t, p = float(r["t"]), (float(r["x"]), float(r["y"]), float(r["h"]))
+            for k, o in enumerate(obstacles):
+                if surface_distance(o, p, t) < args.body_radius:
+                    first[uav] = (o["shape"], "moving" if "motion" in o else "static", where_touched(o, p, t), r["mode"])
+                    break
+        for key in first.values():
+            counts[key] = counts.get(key, 0) + 1
+        scenes.append((run.name, len(first)))
+    print("| obstacle | motion | part touched | UAV's mode | UAVs |")
+    print("|---|---|---|---|---|")
+    for key, n in sorted(counts.items(), key=lambda kv: (-kv[1], kv[0])):
+        print("| " + " | ".join(key) + f" | {n} |")
+    print("\nUAVs that touched an obstacle, per scene: " + ", ".join(f"{name} {n}" for name, n in scenes))
+
+
 def impossible(scene):
     return scene["leader_ends_at_obstacle"] == "1" or scene["leader_pinched_gap"] == "1"
 
@@ -362,8 +416,12 @@ def main():
     r = sub.add_parser("report", help="summarise the sweeps' runs.csv over the scenes")
     r.add_argument("scenes", help="the directory `generate` wrote")
     r.add_argument("runs", nargs="+", help="runs.csv of each sweep (its directory name labels the profile)")
+    e = sub.add_parser("explain", help="classify each UAV's first contact in recorded runs of the scenes")
+    e.add_argument("scenes", help="the directory `generate` wrote")
+    e.add_argument("runs", nargs="+", help="run directories of `starling run`, each named as its scene")
+    e.add_argument("--body-radius", type=float, default=0.5, help="m, the vehicle's body_radius")
     args = ap.parse_args()
-    generate(args) if args.command == "generate" else report(args)
+    {"generate": generate, "report": report, "explain": explain}[args.command](args)
 
 
 if __name__ == "__main__":

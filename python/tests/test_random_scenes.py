@@ -3,6 +3,7 @@ every scene it draws is one the simulator accepts and flies, the same seed draws
 scenes, and `report` summarises a sweep over them."""
 
 import csv
+import json
 import subprocess
 import sys
 
@@ -47,3 +48,23 @@ def test_report_summarises_a_sweep_over_the_scenes(tmp_path):
     table = [line for line in done.stdout.splitlines() if line.startswith("| olfati_saber | safety_filter |")]
     scenes = sum(int(line.split("|")[3].split(":")[1]) for line in table)
     assert scenes == 4, done.stdout
+
+
+def test_explain_finds_every_uav_that_touched_an_obstacle(tmp_path):
+    # A box across the path of a swarm that only tracks its leader, in the generator's format.
+    (tmp_path / "scene_000.yaml").write_text(
+        "name: scene_000\nseed: 3\nduration: 4\nrecord_every: 1\n"
+        "swarm:\n  count: 6\n  init: {x: [0, 4], y: [0, 4], h: [0, 4]}\n"
+        "controller: {type: leader_tracking}\nsensor: {type: oracle}\n"
+        "leader:\n  start: [2, 2, 2]\n  velocity: [8, 0, 0]\n"
+        "obstacles:\n"
+        '  - {shape: "box", center: [25.0, 2.0, 2.0], size: [4.0, 30.0, 30.0]}\n'
+        '  - {shape: "sphere", center: [10.0, 60.0, 2.0], radius: 3.0}\n')
+    run = tmp_path / "runs" / "scene_000"
+    subprocess.run([EXE, "run", str(tmp_path / "scene_000.yaml"), "--out", str(run), "--quiet"], check=True)
+    touched = json.load(open(run / "summary.json"))["contacts"]["uavs_ever_in_obstacle_zone"]
+    assert touched > 0
+    done = subprocess.run([sys.executable, SCRIPT, "explain", str(tmp_path), str(run)],
+                          check=True, capture_output=True, text=True)
+    assert f"scene_000 {touched}" in done.stdout
+    assert f"| box | static | side | collective | {touched} |" in done.stdout

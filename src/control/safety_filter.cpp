@@ -11,10 +11,12 @@ namespace starling {
 
 void SafetyFilterParams::visit(ParamVisitor& v) {
   v.flag("safety_filter", enabled,
-         "keep the command only while a hard turn at the vehicle's limits could still avoid every perceived obstacle");
+         "keep the command only while a backup manoeuvre at the vehicle's limits could still avoid every perceived "
+         "obstacle (docs/MODEL.md, The safety filter)");
   v.number("safety_filter_margin", margin, Bound::non_negative(), "m, kept between the body and an estimated surface");
-  v.number("safety_filter_horizon", horizon, Bound::positive(), "s, how far ahead a backup turn is simulated");
-  v.number("safety_filter_brake", brake, Bound::non_negative(), "m/s^2, deceleration toward v_min in a backup turn");
+  v.number("safety_filter_horizon", horizon, Bound::positive(), "s, how far ahead a backup manoeuvre is simulated");
+  v.number("safety_filter_accel", accel, Bound::non_negative(),
+           "m/s^2, speed change of a backup manoeuvre, toward v_min (slow) or v_max (fast)");
 }
 
 namespace {
@@ -37,15 +39,15 @@ UavState own_state(const DecisionInput& in) { return {in.self.q, in.self.psi, in
 SafetyFilter::SafetyFilter(const SafetyFilterParams& params, const VehicleParams& vehicle, double dt)
     : p_(params), vehicle_(vehicle), dt_(dt), rollout_dt_(dt * std::max(1.0, std::round(kRolloutStep / dt))) {}
 
-Vec3 SafetyFilter::backup_command(const UavState& s, double heading, const Backup& backup) const {
+Vec3 SafetyFilter::backup_command(const UavState& s, double heading, const Backup& backup, double dt) const {
   const Vec2 ahead(std::cos(s.psi), std::sin(s.psi));
   const Vec2 left(-ahead.y(), ahead.x());
   const double limit = vehicle_.n_max * vehicle_.g;
-  // Heading hold: the turn that reaches `heading` in one step, which the
-  // kinematics clip to the turn-rate limit.
+  // Heading hold: the turn that reaches `heading` in one step of dt, which
+  // the kinematics clip to the turn-rate limit.
   const double across = backup.circle ? std::copysign(limit, backup.turn)
-                                      : std::clamp(s.V * wrap_angle(heading - s.psi) / dt_, -limit, limit);
-  const Vec2 u = (backup.fast ? p_.brake : -p_.brake) * ahead + across * left;
+                                      : std::clamp(s.V * wrap_angle(heading - s.psi) / dt, -limit, limit);
+  const Vec2 u = (backup.fast ? p_.accel : -p_.accel) * ahead + across * left;
   return {u.x(), u.y(), 0.0};
 }
 
@@ -61,7 +63,7 @@ double SafetyFilter::backup_clearance(const DecisionInput& in, const Vec3* first
   };
   if (first) fly(Vec3(first->x(), first->y(), 0.0), dt_);
   const double heading = s.psi + backup.turn;
-  while (t < p_.horizon) fly(backup_command(s, heading, backup), rollout_dt_);
+  while (t < p_.horizon) fly(backup_command(s, heading, backup, rollout_dt_), rollout_dt_);
   return worst;
 }
 
@@ -108,7 +110,7 @@ Vec3 SafetyFilter::filter(const DecisionInput& in, const Vec3& u, FilterVerdict*
       if (now.safe || now.clearance > after_u.clearance) {
         v.kept = false;
         v.backup = now.backup;
-        const Vec3 c = backup_command(own_state(in), in.self.psi + now.backup.turn, now.backup);
+        const Vec3 c = backup_command(own_state(in), in.self.psi + now.backup.turn, now.backup, dt_);
         flown = {c.x(), c.y(), u.z()};
       }
     }

@@ -95,7 +95,7 @@ void collect_measurements(int clusters, const Vec2& viewpoint, double tolerance,
     if (may_be_wall(m.circle)) {
       sort_by_bearing(points_of(s, c), viewpoint, s.merged_points);
       if (is_polygonal(s.merged_points, tolerance)) {
-        append_chain(s.merged_points, s.measurements);
+        append_chain(s.merged_points, viewpoint, tolerance, s.vertices, s.measurements);
         continue;
       }
     }

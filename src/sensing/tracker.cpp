@@ -42,6 +42,15 @@ constexpr double kInitialSpeedSigma = 15.0;
 /// known yet still catches an obstacle that moved between readings.
 constexpr double kGateSlack = 1.0;
 
+/// A face's motion is seen only along its normal; links at a corner may jump
+/// from one face to the next: a link whose normal is more than this angle off
+/// the track's starts the face filter afresh (cosine of 30 deg).
+constexpr double kFaceTurnCos = 0.8660254037844387;
+/// m, added to the fit sigma for a link's offset along its face normal: a
+/// link's centroid lies on the face, but near a corner or a face's end its
+/// hits may include the next face's.
+constexpr double kFaceSlack = 0.1;
+
 /// Readings among the last n (n <= 32) in which the track was associated.
 int hits_in_last(std::uint32_t history, int n) {
   const std::uint32_t mask = n >= 32 ? ~0u : (1u << n) - 1u;
@@ -65,6 +74,15 @@ void Tracker::predict(Track& track, double t) const {
     track.x = F * track.x;
     track.P = F * track.P * F.transpose() + Q;
   }
+  if (track.face) {
+    Eigen::Matrix2d F = Eigen::Matrix2d::Identity();
+    F(0, 1) = dt;
+    const double q = params_.accel_noise * params_.accel_noise;
+    Eigen::Matrix2d Q;
+    Q << q * dt * dt * dt / 3.0, q * dt * dt / 2.0, q * dt * dt / 2.0, q * dt;
+    track.f = F * track.f;
+    track.Pf = F * track.Pf * F.transpose() + Q;
+  }
   track.center += track.velocity() * dt;
   if (track.shape_from_fit) track.center = track.x.head<2>();
   track.time = t;
@@ -79,6 +97,7 @@ void Tracker::absorb(Track& track, const ClusterMeasurement& m, double t) const 
     track.center = m.circle.center;
     track.radius = m.circle.radius;
     track.shape_from_fit = false;
+    if (m.face_normal != Vec2::Zero()) absorb_face(track, m);
     return;
   }
   const double r2 = params_.fit_sigma * params_.fit_sigma;
@@ -99,6 +118,26 @@ void Tracker::absorb(Track& track, const ClusterMeasurement& m, double t) const 
   track.center = track.x.head<2>();
   track.radius = track.fitted_radius;
   track.shape_from_fit = true;
+}
+
+void Tracker::absorb_face(Track& track, const ClusterMeasurement& m) const {
+  // A link's centroid lies on its face wherever along the face the link
+  // falls, so its offset along the face normal moves only if the face does
+  // (not as the viewpoint slides along a static wall): a 1-D filter of that
+  // offset gives the face's normal velocity; along the face nothing is seen.
+  const double r2 = (params_.fit_sigma + kFaceSlack) * (params_.fit_sigma + kFaceSlack);
+  if (!track.face || track.face_normal.dot(m.face_normal) < kFaceTurnCos) {
+    track.face = true;
+    track.face_normal = m.face_normal;
+    track.f << m.face_normal.dot(m.circle.center), 0.0;
+    track.Pf = Eigen::Vector2d(r2, kInitialSpeedSigma * kInitialSpeedSigma).asDiagonal();
+    return;
+  }
+  const double innovation = track.face_normal.dot(m.circle.center) - track.f(0);
+  const Eigen::Vector2d K = track.Pf.col(0) / (track.Pf(0, 0) + r2);
+  track.f += K * innovation;
+  track.Pf -= K * track.Pf.row(0);
+  track.Pf = 0.5 * (track.Pf + track.Pf.transpose());
 }
 
 bool Tracker::expired(const Track& track, const SensorView& view) const {

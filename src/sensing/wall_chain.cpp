@@ -26,8 +26,8 @@ void sort_by_bearing(std::span<const Vec2> points, const Vec2& viewpoint, std::v
 
 namespace {
 
-/// Straight pieces Douglas-Peucker needs over sorted[lo..hi] to stay within tolerance.
-int pieces(std::span<const Vec2> sorted, std::size_t lo, std::size_t hi, double tolerance) {
+/// The point of sorted(lo..hi) farthest from the chord sorted[lo]-sorted[hi], and its distance.
+std::pair<std::size_t, double> farthest_from_chord(std::span<const Vec2> sorted, std::size_t lo, std::size_t hi) {
   const Vec2 a = sorted[lo], ab = sorted[hi] - a;
   const double len = ab.norm();
   double worst = 0.0;
@@ -37,8 +37,33 @@ int pieces(std::span<const Vec2> sorted, std::size_t lo, std::size_t hi, double 
     const double d = len > 0.0 ? std::fabs(ab.x() * ap.y() - ab.y() * ap.x()) / len : ap.norm();
     if (d > worst) worst = d, split = i;
   }
+  return {split, worst};
+}
+
+/// Straight pieces Douglas-Peucker needs over sorted[lo..hi] to stay within tolerance.
+int pieces(std::span<const Vec2> sorted, std::size_t lo, std::size_t hi, double tolerance) {
+  const auto [split, worst] = farthest_from_chord(sorted, lo, hi);
   if (worst <= tolerance) return 1;
   return pieces(sorted, lo, split, tolerance) + pieces(sorted, split, hi, tolerance);
+}
+
+/// Appends, in order, the inner vertices of the same polyline over sorted[lo..hi].
+void inner_vertices(std::span<const Vec2> sorted, std::size_t lo, std::size_t hi, double tolerance,
+                    std::vector<std::size_t>& out) {
+  const auto [split, worst] = farthest_from_chord(sorted, lo, hi);
+  if (worst <= tolerance) return;
+  inner_vertices(sorted, lo, split, tolerance, out);
+  out.push_back(split);
+  inner_vertices(sorted, split, hi, tolerance, out);
+}
+
+/// Unit normal of the piece a-b, on the viewpoint's side (toward the sensor).
+Vec2 face_normal(const Vec2& a, const Vec2& b, const Vec2& centre, const Vec2& viewpoint) {
+  const Vec2 along = b - a;
+  const Vec2 toward = viewpoint - centre;
+  if (along.norm() <= 1e-9) return toward.normalized();
+  const Vec2 n = Vec2(-along.y(), along.x()).normalized();
+  return n.dot(toward) >= 0.0 ? n : Vec2(-n);
 }
 
 }  // namespace
@@ -48,8 +73,12 @@ bool is_polygonal(std::span<const Vec2> sorted, double tolerance) {
   return 3 * pieces(sorted, 0, sorted.size() - 1, tolerance) <= static_cast<int>(sorted.size());
 }
 
-void append_chain(std::span<const Vec2> sorted, std::vector<ClusterMeasurement>& out) {
-  std::size_t first = 0;
+void append_chain(std::span<const Vec2> sorted, const Vec2& viewpoint, double tolerance,
+                  std::vector<std::size_t>& vertices, std::vector<ClusterMeasurement>& out) {
+  vertices.assign(1, 0);
+  inner_vertices(sorted, 0, sorted.size() - 1, tolerance, vertices);
+  vertices.push_back(sorted.size() - 1);
+  std::size_t first = 0, piece = 0;
   while (first < sorted.size()) {
     std::size_t end = first + 1;
     while (end < sorted.size() && (sorted[end] - sorted[first]).norm() <= 2.0 * kChainLinkRadius) ++end;
@@ -58,9 +87,13 @@ void append_chain(std::span<const Vec2> sorted, std::vector<ClusterMeasurement>&
     centre /= static_cast<double>(end - first);
     double radius = 0.0;
     for (std::size_t i = first; i < end; ++i) radius = std::max(radius, (sorted[i] - centre).norm());
+    // The face a link lies on: the polyline piece that holds its middle hit.
+    const std::size_t middle = (first + end - 1) / 2;
+    while (piece + 2 < vertices.size() && vertices[piece + 1] < middle) ++piece;
     ClusterMeasurement link;
     link.circle = {centre, radius, false};
     link.hits = static_cast<int>(end - first);
+    link.face_normal = face_normal(sorted[vertices[piece]], sorted[vertices[piece + 1]], centre, viewpoint);
     out.push_back(link);
     first = end;
   }

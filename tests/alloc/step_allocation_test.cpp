@@ -72,5 +72,10 @@ TEST(StepAllocations, NoneAfterWarmUpWithRayCasts) {
   EXPECT_EQ(allocations_in_steps("obstacle_dense.yaml", {}, 400, 800), 0);
 }
 
+// The safe profile: the topological interaction and the safety filter's rollouts.
+TEST(StepAllocations, NoneAfterWarmUpWithTheSafeProfile) {
+  EXPECT_EQ(allocations_in_steps("obstacle_dense.yaml", {"controller.profile=safe"}, 400, 800), 0);
+}
+
 }  // namespace
 }  // namespace starling

@@ -22,16 +22,16 @@ struct SafetyFilterParams {
   bool enabled = false;   ///< off in the paper presets, on in the starling `safe` profile
   double margin = 1.0;    ///< m, kept between the body and an estimated obstacle surface
   double horizon = 2.0;   ///< s, how far ahead a backup turn is simulated
-  double brake = 5.0;     ///< m/s^2, deceleration toward v_min during a backup turn
+  double accel = 5.0;     ///< m/s^2, speed change of a backup: toward v_min (slow) or v_max (fast)
 
-  /// Keys `safety_filter`, `safety_filter_margin`, `safety_filter_horizon`, `safety_filter_brake`.
+  /// Keys `safety_filter`, `safety_filter_margin`, `safety_filter_horizon`, `safety_filter_accel`.
   void visit(ParamVisitor& v);
 };
 
 /// A backup manoeuvre, flown from where it starts: turn at the load-factor
 /// limit to `turn` (rad, CCW) off the heading it started on and hold that
 /// heading, or (`circle`) keep turning toward sign(turn); slowing toward v_min
-/// or (`fast`) speeding up toward v_max at `brake`. Fast straight legs outrun
+/// or (`fast`) speeding up toward v_max, at `accel`. Fast straight legs outrun
 /// a moving obstacle; a slow circle is the tightest a fixed wing can fly.
 struct Backup {
   double turn = 0.0;
@@ -69,7 +69,8 @@ class SafetyFilter {
   BackupChoice choose_backup(const DecisionInput& in, const Vec3& u, const Vec3* first, double floor) const;
 
  private:
-  Vec3 backup_command(const UavState& s, double heading, const Backup& backup) const;
+  /// The command that flies `backup` toward `heading` for one step of `dt`.
+  Vec3 backup_command(const UavState& s, double heading, const Backup& backup, double dt) const;
 
   SafetyFilterParams p_;
   VehicleParams vehicle_;

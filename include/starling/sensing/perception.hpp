@@ -26,6 +26,7 @@ struct PerceptionScratch {
   std::vector<Vec2> merged_points;
   std::vector<ClusterMeasurement> measurements;  ///< what the tracker gets (chains of walls expanded)
   std::vector<double> ranges;                    ///< the reading without its ground returns
+  std::vector<std::size_t> vertices;             ///< a wall chain's polyline vertices
 
   /// Room for a reading of `rays` (no cluster has more rays, nor a scan more clusters).
   void reserve(std::size_t rays) {
@@ -40,6 +41,7 @@ struct PerceptionScratch {
     merged_points.reserve(rays);
     measurements.reserve(rays);
     ranges.reserve(rays);
+    vertices.reserve(rays);
   }
 };
 

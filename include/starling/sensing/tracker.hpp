@@ -21,6 +21,9 @@ namespace starling {
 struct ClusterMeasurement {
   CircleEstimate circle;
   int hits = 0;
+  /// A wall chain's link: the unit normal of the face it lies on (toward the
+  /// sensor), along which the face's motion is seen; zero for other clusters.
+  Vec2 face_normal = Vec2::Zero();
 };
 
 /// Running totals of one tracker, for the run summary.
@@ -78,6 +81,7 @@ class Tracker {
       v("shape_from_fit", t.shape_from_fit), v("center", t.center), v("radius", t.radius);
       v("fitted_radius", t.fitted_radius), v("fits", t.fits), v("hits", t.hits), v("history", t.history);
       v("readings", t.readings), v("misses", t.misses), v("confirmed", t.confirmed), v("last_seen", t.last_seen);
+      v("face", t.face), v("face_normal", t.face_normal), v("f", t.f), v("Pf", t.Pf);
     }
   }
   /// Room for this many tracks (and their association scratch).
@@ -106,11 +110,21 @@ class Tracker {
     int misses = 0;                 ///< consecutive misses in view
     bool confirmed = false;
     double last_seen = 0.0;
-    Vec2 velocity() const { return filtered ? Vec2(x.tail<2>()) : Vec2::Zero(); }
+    // A face's motion along its normal, from wall-chain links (fitted circles
+    // take precedence): offset along face_normal and its rate, and covariance.
+    bool face = false;
+    Vec2 face_normal = Vec2::Zero();
+    Eigen::Vector2d f = Eigen::Vector2d::Zero();
+    Eigen::Matrix2d Pf = Eigen::Matrix2d::Zero();
+    Vec2 velocity() const {
+      if (filtered) return x.tail<2>();
+      return face ? Vec2(f(1) * face_normal) : Vec2::Zero();
+    }
   };
 
   void predict(Track& track, double t) const;
   void absorb(Track& track, const ClusterMeasurement& m, double t) const;
+  void absorb_face(Track& track, const ClusterMeasurement& m) const;
   bool expired(const Track& track, const SensorView& view) const;
 
   TrackerParams params_;

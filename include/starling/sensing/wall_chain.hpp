@@ -37,7 +37,10 @@ bool is_polygonal(std::span<const Vec2> sorted, double tolerance);
 
 /// Appends to `out` the links of the chain over the hits (sorted by bearing):
 /// runs spanning at most 2 kChainLinkRadius, each an (unfitted) circle at its
-/// centroid through its farthest hit.
-void append_chain(std::span<const Vec2> sorted, std::vector<ClusterMeasurement>& out);
+/// centroid through its farthest hit, with the normal of the polyline piece
+/// it lies on (toward `viewpoint`): the direction in which the tracker can see
+/// the face move. `vertices` is scratch.
+void append_chain(std::span<const Vec2> sorted, const Vec2& viewpoint, double tolerance,
+                  std::vector<std::size_t>& vertices, std::vector<ClusterMeasurement>& out);
 
 }  // namespace starling

@@ -215,11 +215,57 @@ TEST(Perception, ALongWallIsAChainOfSmallCirclesOnItsFace) {
       nearest = std::min(nearest, gap_to(e));
       EXPECT_NEAR(e.center.y(), 6.0, 0.05) << "t = " << t;
       EXPECT_LE(e.radius, 2.0 * kChainLinkRadius + 0.05) << "t = " << t;
-      EXPECT_EQ(e.velocity.norm(), 0.0) << "t = " << t;
+      EXPECT_LT(e.velocity.norm(), 1e-9) << "a static wall reads static as the UAV flies along it, t = " << t;
     }
     EXPECT_LE(nearest, 6.0 + 0.05) << "t = " << t;
     EXPECT_GE(nearest, 6.0 - 2.0 * kChainLinkRadius - 0.05) << "t = " << t;
   }
+}
+
+/// A wall 200 m long along x at y = 7 (face at y = 6) moving at (vx, vy), seen by a UAV
+/// flying along it at 10 m/s from x = -20; the links reported after `seconds`.
+std::vector<ObstacleEstimate> moving_wall_links(double vx, double vy, double seconds, const SensorConfig& cfg) {
+  ObstacleSpec wall;
+  wall.shape = ShapeType::box;
+  wall.center = {0, 9, 0};
+  wall.size = {200, 2, 400};
+  wall.motion.type = MotionType::constant_velocity;
+  wall.motion.velocity = {vx, vy, 0};
+  test::SensingRig rig({wall}, cfg);
+  std::vector<ObstacleEstimate> est;
+  for (int k = 0; 0.025 * k <= seconds; ++k) {
+    const double t = 0.025 * k;
+    est = rig.sense(Vec3(-20 + 10 * t, 0, 20), 0.0, t, static_cast<std::uint64_t>(k));
+  }
+  return est;
+}
+
+TEST(Perception, AWallMovingTowardTheUavReadsItsVelocityAlongItsNormal) {
+  // The face closes from 8 m at 4 m/s: 6 m away after 0.5 s.
+  const auto est = moving_wall_links(0, -4, 0.5, SensorConfig{});
+  ASSERT_GE(est.size(), 3u);
+  for (const ObstacleEstimate& e : est) {
+    EXPECT_NEAR(e.velocity.y(), -4.0, 0.2);
+    EXPECT_NEAR(e.velocity.x(), 0.0, 0.05);
+  }
+}
+
+TEST(Perception, AWallSlidingAlongItselfReadsNoNormalMotion) {
+  // Motion along a flat face cannot be seen in its hits (the aperture
+  // problem): nothing along the face is reported, and nothing across it.
+  const auto est = moving_wall_links(6, 0, 0.5, SensorConfig{});
+  ASSERT_GE(est.size(), 3u);
+  for (const ObstacleEstimate& e : est) EXPECT_LT(e.velocity.norm(), 1e-6);
+}
+
+TEST(Perception, ANoisyStaticWallReadsNearlyStatic) {
+  SensorConfig cfg;
+  cfg.range_noise = 0.03;  // the realistic preset's
+  const auto est = moving_wall_links(0, 0, 1.0, cfg);
+  ASSERT_GE(est.size(), 3u);
+  double mean = 0.0;
+  for (const ObstacleEstimate& e : est) mean += e.velocity.norm() / static_cast<double>(est.size());
+  EXPECT_LT(mean, 0.5);
 }
 
 TEST(Perception, GroundReturnsAreGroundNotObstacles) {
