@@ -32,7 +32,11 @@ building's distance is taken to its bounding box, so these checks are conservati
 
 `report` prints a Markdown summary per (controller, profile): scenes fully safe (min safety
 1), the rule-of-three 95 % upper bound on the unsafe fraction when none failed, UAV-UAV
-contacts, and the unsafe scenes with what they contain. Python 3 standard library only.
+contacts, and the unsafe scenes with what they contain. `explain` reads recorded runs of
+the scenes (`starling run scene_NNN.yaml --out DIR/scene_NNN`) and classifies each UAV's
+first contact with an obstacle: its shape, whether it moves, the part touched (side, top or
+bottom) and the UAV's recorded mode; contacts are looked for at the recorded samples
+(`record_every`). Python 3 standard library only.
 """
 
 import argparse

@@ -62,24 +62,25 @@ int hits_in_last(std::uint32_t history, int n) {
 void Tracker::predict(Track& track, double t) const {
   const double dt = t - track.time;
   if (dt <= 0.0) return;
+  // One axis of continuous white-noise acceleration of spectral density q:
+  // the (position, velocity) transition and noise, shared by both filters.
+  const double q = params_.accel_noise * params_.accel_noise;
+  Eigen::Matrix2d F = Eigen::Matrix2d::Identity(), Q;
+  F(0, 1) = dt;
+  Q << q * dt * dt * dt / 3.0, q * dt * dt / 2.0, q * dt * dt / 2.0, q * dt;
   if (track.filtered) {
-    Eigen::Matrix4d F = Eigen::Matrix4d::Identity();
-    F(0, 2) = F(1, 3) = dt;
-    // Continuous white-noise acceleration of spectral density q.
-    const double q = params_.accel_noise * params_.accel_noise;
-    Eigen::Matrix4d Q = Eigen::Matrix4d::Zero();
-    Q(0, 0) = Q(1, 1) = q * dt * dt * dt / 3.0;
-    Q(0, 2) = Q(2, 0) = Q(1, 3) = Q(3, 1) = q * dt * dt / 2.0;
-    Q(2, 2) = Q(3, 3) = q * dt;
-    track.x = F * track.x;
-    track.P = F * track.P * F.transpose() + Q;
+    // State (x, y, vx, vy): each axis is the 1-D model.
+    Eigen::Matrix4d F4 = Eigen::Matrix4d::Identity(), Q4 = Eigen::Matrix4d::Zero();
+    for (int axis = 0; axis < 2; ++axis)
+      for (int r = 0; r < 2; ++r)
+        for (int c = 0; c < 2; ++c) {
+          F4(axis + 2 * r, axis + 2 * c) = F(r, c);
+          Q4(axis + 2 * r, axis + 2 * c) = Q(r, c);
+        }
+    track.x = F4 * track.x;
+    track.P = F4 * track.P * F4.transpose() + Q4;
   }
   if (track.face) {
-    Eigen::Matrix2d F = Eigen::Matrix2d::Identity();
-    F(0, 1) = dt;
-    const double q = params_.accel_noise * params_.accel_noise;
-    Eigen::Matrix2d Q;
-    Q << q * dt * dt * dt / 3.0, q * dt * dt / 2.0, q * dt * dt / 2.0, q * dt;
     track.f = F * track.f;
     track.Pf = F * track.Pf * F.transpose() + Q;
   }

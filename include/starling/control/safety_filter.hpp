@@ -22,7 +22,7 @@ struct SafetyFilterParams {
   bool enabled = false;   ///< off in the paper presets, on in the starling `safe` profile
   double margin = 1.0;    ///< m, kept between the body and an estimated obstacle surface
   double horizon = 2.0;   ///< s, how far ahead a backup turn is simulated
-  double accel = 5.0;     ///< m/s^2, speed change of a backup: toward v_min (slow) or v_max (fast)
+  double accel = 50.0;    ///< m/s^2, speed change of a backup toward v_min (slow) or v_max (fast); n_max g of the paper's vehicle
 
   /// Keys `safety_filter`, `safety_filter_margin`, `safety_filter_horizon`, `safety_filter_accel`.
   void visit(ParamVisitor& v);

@@ -141,9 +141,13 @@ TEST(SafetyFilter, AUavInsideTheMarginMayLeaveButNotGoDeeper) {
   EXPECT_GE(flown.y(), 0.0) << "the backup does not turn toward the obstacle";
 }
 
+/// Within the margin of a cylinder dead ahead (body 0.7 m from its surface): any
+/// command that flies on straight gets closer, so the filter flies a backup.
+std::vector<ObstacleEstimate> just_ahead() { return {circle({4.2, 0}, 3)}; }
+
 TEST(SafetyFilter, LeavesTheVerticalCommandAlone) {
   const SafetyFilter filter(enabled(), VehicleParams{}, kDt);
-  const std::vector<ObstacleEstimate> ahead = {circle({8, 0}, 3)};
+  const std::vector<ObstacleEstimate> ahead = just_ahead();
   FilterVerdict verdict;
   const Vec3 flown = filter.filter(input(heading_east(15), ahead), Vec3(0, 0, 1.5), &verdict);
   ASSERT_FALSE(verdict.kept);
@@ -157,7 +161,7 @@ TEST(SafetyFilter, WrapsAnyControllerAndIsOffByDefault) {
   const auto plain = params.make(context);
   params.safety_filter.enabled = true;
   const auto filtered = params.make(context);
-  const std::vector<ObstacleEstimate> ahead = {circle({8, 0}, 3)};
+  const std::vector<ObstacleEstimate> ahead = just_ahead();
   DecisionInput in = input(heading_east(15), ahead);
   in.leader = {{100, 0, 0}, {15, 0, 0}};  // the leader is behind the obstacle
   const Decision a = plain->decide(in);
