@@ -2,15 +2,14 @@
 // A safety filter on any controller's acceleration command (docs/MODEL.md,
 // "The safety filter"): a gatekeeper with backup manoeuvres. The controller's
 // command is kept as long as, after flying it for one step, the UAV could
-// still turn away from every perceived obstacle with a hard turn flown at the
-// vehicle's own limits; otherwise the best hard turn is flown instead. The
-// turns are simulated with the vehicle's own instruction solver and
-// kinematics, so the filter never asks for what the airframe cannot do.
-// It sees only the DecisionInput: own state and obstacle estimates.
+// still keep clear of every perceived obstacle with one of a few backup
+// manoeuvres flown at the vehicle's limits; otherwise a backup is flown
+// instead. The backups are simulated with the vehicle's own instruction
+// solver and kinematics, so the filter never counts on what the airframe
+// cannot do. It sees only the DecisionInput: own state and obstacle estimates.
 
 #include <array>
 #include <memory>
-#include <optional>
 
 #include "starling/config/param_visitor.hpp"
 #include "starling/control/controller.hpp"
@@ -21,7 +20,7 @@ namespace starling {
 struct SafetyFilterParams {
   bool enabled = false;   ///< off in the paper presets, on in the starling `safe` profile
   double margin = 1.0;    ///< m, kept between the body and an estimated obstacle surface
-  double horizon = 2.0;   ///< s, how far ahead a backup turn is simulated
+  double horizon = 2.0;   ///< s, how far ahead a backup manoeuvre is simulated
   double accel = 50.0;    ///< m/s^2, speed change of a backup toward v_min (slow) or v_max (fast); n_max g of the paper's vehicle
 
   /// Keys `safety_filter`, `safety_filter_margin`, `safety_filter_horizon`, `safety_filter_accel`.
