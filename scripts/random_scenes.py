@@ -384,7 +384,7 @@ def explain(args):
             if uav in first:
                 continue
             t, p = float(r["t"]), (float(r["x"]), float(r["y"]), float(r["h"]))
-            for k, o in enumerate(obstacles):
+            for o in obstacles:
                 if surface_distance(o, p, t) < args.body_radius:
                     first[uav] = (o["shape"], "moving" if "motion" in o else "static", where_touched(o, p, t), r["mode"])
                     break

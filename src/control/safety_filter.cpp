@@ -37,7 +37,11 @@ UavState own_state(const DecisionInput& in) { return {in.self.q, in.self.psi, in
 }  // namespace
 
 SafetyFilter::SafetyFilter(const SafetyFilterParams& params, const VehicleParams& vehicle, double dt)
-    : p_(params), vehicle_(vehicle), dt_(dt), rollout_dt_(dt * std::max(1.0, std::round(kRolloutStep / dt))) {}
+    : p_(params),
+      vehicle_(vehicle),
+      dt_(dt),
+      rollout_dt_(dt * std::max(1.0, std::round(kRolloutStep / dt))),
+      inflate_(vehicle.body_radius + params.margin) {}
 
 Vec3 SafetyFilter::backup_command(const UavState& s, double heading, const Backup& backup, double dt) const {
   const Vec2 ahead(std::cos(s.psi), std::sin(s.psi));
@@ -51,20 +55,22 @@ Vec3 SafetyFilter::backup_command(const UavState& s, double heading, const Backu
   return {u.x(), u.y(), 0.0};
 }
 
-double SafetyFilter::backup_clearance(const DecisionInput& in, const Vec3* first, const Backup& backup) const {
-  const double inflate = vehicle_.body_radius + p_.margin;
-  UavState s = own_state(in);
-  double t = 0.0;
-  double worst = std::numeric_limits<double>::infinity();
-  const auto fly = [&](const Vec3& u, double dt) {
-    s = integrate(s, solve_instruction(s, u, vehicle_), vehicle_, dt);
-    t += dt;
-    worst = std::min(worst, clearance(in, s.position, t, inflate));
-  };
-  if (first) fly(Vec3(first->x(), first->y(), 0.0), dt_);
-  const double heading = s.psi + backup.turn;
-  while (t < p_.horizon) fly(backup_command(s, heading, backup, rollout_dt_), rollout_dt_);
-  return worst;
+Rollout SafetyFilter::start(const DecisionInput& in, const Vec3* first) const {
+  Rollout r{own_state(in), 0.0, std::numeric_limits<double>::infinity()};
+  if (first) fly(in, r, Vec3(first->x(), first->y(), 0.0), dt_);
+  return r;
+}
+
+void SafetyFilter::fly(const DecisionInput& in, Rollout& r, const Vec3& u, double dt) const {
+  r.state = integrate(r.state, solve_instruction(r.state, u, vehicle_), vehicle_, dt);
+  r.t += dt;
+  r.worst = std::min(r.worst, clearance(in, r.state.position, r.t, inflate_));
+}
+
+double SafetyFilter::backup_clearance(const DecisionInput& in, Rollout r, const Backup& backup) const {
+  const double heading = r.state.psi + backup.turn;
+  while (r.t < p_.horizon) fly(in, r, backup_command(r.state, heading, backup, rollout_dt_), rollout_dt_);
+  return r.worst;
 }
 
 BackupChoice SafetyFilter::choose_backup(const DecisionInput& in, const Vec3& u, const Vec3* first,
@@ -75,9 +81,10 @@ BackupChoice SafetyFilter::choose_backup(const DecisionInput& in, const Vec3& u,
   const double q = kPi / 4.0;
   const std::array<double, 8> turns = {0.0, side * q, side * 2 * q, -side * q, -side * 2 * q, side * 3 * q,
                                        -side * 3 * q, side * kPi};
+  const Rollout from = start(in, first);  // every backup starts where `first` leaves the UAV
   BackupChoice best{{}, -std::numeric_limits<double>::infinity(), false};
   const auto consider = [&](const Backup& b) {
-    const double c = backup_clearance(in, first, b);
+    const double c = backup_clearance(in, from, b);
     if (c > best.clearance) best = {b, c, c >= floor};
     return best.safe;
   };
@@ -92,18 +99,17 @@ BackupChoice SafetyFilter::choose_backup(const DecisionInput& in, const Vec3& u,
 Vec3 SafetyFilter::filter(const DecisionInput& in, const Vec3& u, FilterVerdict* verdict) const {
   FilterVerdict v;
   // Nothing within what the UAV and the obstacles can close in one horizon: keep u.
-  const double inflate = vehicle_.body_radius + p_.margin;
-  for (const ObstacleEstimate& o : in.obstacles) {
+  v.in_reach = std::any_of(in.obstacles.begin(), in.obstacles.end(), [&](const ObstacleEstimate& o) {
     const double closing = (vehicle_.v_max + o.velocity.norm()) * (p_.horizon + dt_);
-    if ((in.self.q.head<2>() - o.center).norm() - o.radius - inflate <= closing) v.in_reach = true;
-  }
+    return (in.self.q.head<2>() - o.center).norm() - o.radius - inflate_ <= closing;
+  });
   Vec3 flown = u;
   if (v.in_reach) {
     // u is kept while it leaves a backup that is safe, or, inside the margin
     // already, one that gets no worse (a UAV must be able to leave). When no
     // backup is safe now either, the one that gets closest is flown if it
     // does better than u followed by any backup.
-    const double floor = std::min(0.0, clearance(in, in.self.q, 0.0, inflate));
+    const double floor = std::min(0.0, clearance(in, in.self.q, 0.0, inflate_));
     const BackupChoice after_u = choose_backup(in, u, &u, floor);
     if (!after_u.safe) {
       const BackupChoice now = choose_backup(in, u, nullptr, floor);

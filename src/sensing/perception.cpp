@@ -94,8 +94,8 @@ void collect_measurements(int clusters, const Vec2& viewpoint, double tolerance,
     const ClusterMeasurement& m = s.clusters[static_cast<std::size_t>(c)];
     if (may_be_wall(m.circle)) {
       sort_by_bearing(points_of(s, c), viewpoint, s.merged_points);
-      if (is_polygonal(s.merged_points, tolerance)) {
-        append_chain(s.merged_points, viewpoint, tolerance, s.vertices, s.measurements);
+      if (is_polygonal(s.merged_points, tolerance, s.vertices)) {
+        append_chain(s.merged_points, viewpoint, s.vertices, s.measurements);
         continue;
       }
     }

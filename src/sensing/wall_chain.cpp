@@ -40,14 +40,8 @@ std::pair<std::size_t, double> farthest_from_chord(std::span<const Vec2> sorted,
   return {split, worst};
 }
 
-/// Straight pieces Douglas-Peucker needs over sorted[lo..hi] to stay within tolerance.
-int pieces(std::span<const Vec2> sorted, std::size_t lo, std::size_t hi, double tolerance) {
-  const auto [split, worst] = farthest_from_chord(sorted, lo, hi);
-  if (worst <= tolerance) return 1;
-  return pieces(sorted, lo, split, tolerance) + pieces(sorted, split, hi, tolerance);
-}
-
-/// Appends, in order, the inner vertices of the same polyline over sorted[lo..hi].
+/// Appends, in order, the inner vertices of the Douglas-Peucker polyline over
+/// sorted[lo..hi] that stays within tolerance.
 void inner_vertices(std::span<const Vec2> sorted, std::size_t lo, std::size_t hi, double tolerance,
                     std::vector<std::size_t>& out) {
   const auto [split, worst] = farthest_from_chord(sorted, lo, hi);
@@ -68,16 +62,16 @@ Vec2 face_normal(const Vec2& a, const Vec2& b, const Vec2& centre, const Vec2& v
 
 }  // namespace
 
-bool is_polygonal(std::span<const Vec2> sorted, double tolerance) {
+bool is_polygonal(std::span<const Vec2> sorted, double tolerance, std::vector<std::size_t>& vertices) {
   if (sorted.size() < 3 || (sorted.back() - sorted.front()).norm() < kMinWallSpan) return false;
-  return 3 * pieces(sorted, 0, sorted.size() - 1, tolerance) <= static_cast<int>(sorted.size());
-}
-
-void append_chain(std::span<const Vec2> sorted, const Vec2& viewpoint, double tolerance,
-                  std::vector<std::size_t>& vertices, std::vector<ClusterMeasurement>& out) {
   vertices.assign(1, 0);
   inner_vertices(sorted, 0, sorted.size() - 1, tolerance, vertices);
   vertices.push_back(sorted.size() - 1);
+  return 3 * (vertices.size() - 1) <= sorted.size();  // straight pieces: one per three hits at most
+}
+
+void append_chain(std::span<const Vec2> sorted, const Vec2& viewpoint, std::span<const std::size_t> vertices,
+                  std::vector<ClusterMeasurement>& out) {
   std::size_t first = 0, piece = 0;
   while (first < sorted.size()) {
     std::size_t end = first + 1;

@@ -44,6 +44,14 @@ struct BackupChoice {
   bool safe = false;       ///< clearance >= the floor asked for
 };
 
+/// A simulated flight: the state reached, at time t (s) from the decision,
+/// and the smallest clearance on the way (m).
+struct Rollout {
+  UavState state;
+  double t = 0.0;
+  double worst = 0.0;
+};
+
 /// What the filter decided at one step (tests and diagnostics).
 struct FilterVerdict {
   bool in_reach = false;  ///< some estimate could be reached within the horizon
@@ -59,15 +67,19 @@ class SafetyFilter {
   SafetyFilter(const SafetyFilterParams& params, const VehicleParams& vehicle, double dt);
   /// The command to fly instead of `u` (only its horizontal part changes).
   Vec3 filter(const DecisionInput& in, const Vec3& u, FilterVerdict* verdict = nullptr) const;
-  /// Smallest clearance (m, surface distance less body and margin) over the
-  /// horizon when `first` (if any) is flown for one step and then `backup`.
-  double backup_clearance(const DecisionInput& in, const Vec3* first, const Backup& backup) const;
   /// The first backup, in the order of preference for a command `u`, whose
-  /// clearance after `first` is at least `floor`; if there is none, the one
-  /// with the largest clearance.
+  /// clearance after `first` (if any, flown for one step) is at least
+  /// `floor`; if there is none, the one with the largest clearance.
   BackupChoice choose_backup(const DecisionInput& in, const Vec3& u, const Vec3* first, double floor) const;
 
  private:
+  /// The flight so far when `first` (if any) has been flown for one step.
+  Rollout start(const DecisionInput& in, const Vec3* first) const;
+  /// One step of `u` for dt.
+  void fly(const DecisionInput& in, Rollout& r, const Vec3& u, double dt) const;
+  /// Smallest clearance (m, surface distance less body and margin) over the
+  /// horizon when `backup` is flown on from `r`.
+  double backup_clearance(const DecisionInput& in, Rollout r, const Backup& backup) const;
   /// The command that flies `backup` toward `heading` for one step of `dt`.
   Vec3 backup_command(const UavState& s, double heading, const Backup& backup, double dt) const;
 
@@ -75,6 +87,7 @@ class SafetyFilter {
   VehicleParams vehicle_;
   double dt_;          ///< s, the model step: the first step of a rollout
   double rollout_dt_;  ///< s, the backup's steps: whole model steps, about kRolloutStep
+  double inflate_;     ///< m, body radius + margin: what a clearance leaves out
 };
 
 /// `inner` itself when the filter is disabled, else `inner` with its commands filtered.

@@ -32,15 +32,16 @@ void sort_by_bearing(std::span<const Vec2> points, const Vec2& viewpoint, std::v
 
 /// Whether the hits (sorted by bearing) lie within `tolerance` of a polyline
 /// (Douglas-Peucker) with at most one straight piece per three hits, and span
-/// at least kMinWallSpan: flat faces do; arcs of round obstacles do not.
-bool is_polygonal(std::span<const Vec2> sorted, double tolerance);
+/// at least kMinWallSpan: flat faces do; arcs of round obstacles do not. When
+/// the span is long enough, `vertices` gets the polyline's (indices into sorted).
+bool is_polygonal(std::span<const Vec2> sorted, double tolerance, std::vector<std::size_t>& vertices);
 
 /// Appends to `out` the links of the chain over the hits (sorted by bearing):
 /// runs spanning at most 2 kChainLinkRadius, each an (unfitted) circle at its
 /// centroid through its farthest hit, with the normal of the polyline piece
-/// it lies on (toward `viewpoint`): the direction in which the tracker can see
-/// the face move. `vertices` is scratch.
-void append_chain(std::span<const Vec2> sorted, const Vec2& viewpoint, double tolerance,
-                  std::vector<std::size_t>& vertices, std::vector<ClusterMeasurement>& out);
+/// it lies on (toward `viewpoint`; `vertices` from is_polygonal): the
+/// direction in which the tracker can see the face move.
+void append_chain(std::span<const Vec2> sorted, const Vec2& viewpoint, std::span<const std::size_t> vertices,
+                  std::vector<ClusterMeasurement>& out);
 
 }  // namespace starling
