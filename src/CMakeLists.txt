@@ -41,7 +41,7 @@ starling_layer(starling_vehicle FOLDERS vehicle
 starling_layer(starling_sensing FOLDERS sensing
   SOURCES sensing/circle_estimate.cpp sensing/oracle_sensor.cpp sensing/perception.cpp sensing/range_sensor.cpp
           sensing/ray_fan.cpp sensing/reading_delay.cpp sensing/segmentation.cpp sensing/tracker.cpp
-          sensing/wall_chain.cpp
+          sensing/vertical_extent.cpp sensing/wall_chain.cpp
   DEPENDS starling_world)
 
 starling_layer(starling_control FOLDERS control leader

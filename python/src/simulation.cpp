@@ -266,7 +266,9 @@ class PySimulation {
           "velocity"_a = rows<2>(ob.size(), [&](std::size_t k) { return ob[k].velocity; }),
           "distance"_a = doubles(ob.size(), [&](std::size_t k) { return ob[k].distance; }),
           "bearing"_a = doubles(ob.size(), [&](std::size_t k) { return ob[k].bearing; }),
-          "hits"_a = integers(ob.size(), [&](std::size_t k) { return static_cast<std::int64_t>(ob[k].hits); }));
+          "hits"_a = integers(ob.size(), [&](std::size_t k) { return static_cast<std::int64_t>(ob[k].hits); }),
+          "bottom"_a = doubles(ob.size(), [&](std::size_t k) { return ob[k].bottom; }),
+          "top"_a = doubles(ob.size(), [&](std::size_t k) { return ob[k].top; }));
       out.append(std::move(o));
     }
     return out;

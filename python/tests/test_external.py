@@ -48,7 +48,8 @@ def test_observations_hold_only_what_a_uav_knows():
     o = obs[3]
     assert set(o) == {"id", "t", "active", "q", "p", "V", "psi", "hdot", "leader", "neighbours", "obstacles"}
     assert set(o["neighbours"]) == {"id", "q", "p", "mode"}
-    assert set(o["obstacles"]) == {"track_id", "center", "radius", "velocity", "distance", "bearing", "hits"}
+    assert set(o["obstacles"]) == {"track_id", "center", "radius", "velocity", "distance", "bearing", "hits",
+                                   "bottom", "top"}
     assert o["id"] == 3 and o["t"] == sim.t and o["active"]
     true = sim.state()
     truth = np.array([true["x"][3], true["y"][3], true["h"][3]])
@@ -68,6 +69,8 @@ def test_obstacle_estimates_come_from_perception():
     assert seen > 0
     est = next(o["obstacles"] for o in sim.observations() if len(o["obstacles"]["track_id"]))
     assert est["center"].shape[1] == 2 and (est["radius"] > 0).all() and (est["hits"] > 0).all()
+    # The paper's cylinders reach from -50 to 400 m: nothing bounds them within the rays' reach.
+    assert np.isneginf(est["bottom"]).all() and np.isposinf(est["top"]).all()
 
 
 def test_commands_go_through_the_vehicle_limits():

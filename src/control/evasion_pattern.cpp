@@ -84,6 +84,9 @@ EvasionOutcome evasion_pattern(const StarlingParams& p, const PredictionSettings
   ConeTest best;
   for (std::size_t k = 0; k < obstacles.size(); ++k) {
     const ObstacleEstimate& o = obstacles[k];
+    // Far above or below the UAV an obstacle is not in its way (the safety
+    // filter, when on, still watches it).
+    if (p.vertical_extent && !o.spans_altitude(self.q.z(), p.obstacle_clearance)) continue;
     const ConeTest c = test_collision_cone(s, position, velocity, o);
     out.near = out.near || c.in_range;
     if (!c.predicted) continue;

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <span>
 
 #include "starling/vehicle/fixed_wing.hpp"
 
@@ -21,16 +22,23 @@ void SafetyFilterParams::visit(ParamVisitor& v) {
 
 namespace {
 
-/// Clearance of a horizontal position to every estimate moved on by its
-/// velocity for `t` seconds: surface distance less `inflate` (body + margin).
+/// Clearance of position q to every estimate moved on by its velocity for `t`
+/// seconds: distance to the estimate's prism (its circle between its bottom
+/// and top; the horizontal distance where those are open) less `inflate`
+/// (body + margin).
 double clearance(const DecisionInput& in, const Vec3& q, double t, double inflate) {
   double c = std::numeric_limits<double>::infinity();
   for (const ObstacleEstimate& o : in.obstacles) {
     const Vec2 centre = o.center + t * o.velocity;
-    c = std::min(c, (q.head<2>() - centre).norm() - o.radius - inflate);
+    const double across = (q.head<2>() - centre).norm() - o.radius;
+    const double up = o.vertical_gap(q.z());
+    const double d = across > 0.0 && up > 0.0 ? std::hypot(across, up) : std::max(across, up);
+    c = std::min(c, d - inflate);
   }
   return c;
 }
+
+bool bounded(const ObstacleEstimate& o) { return std::isfinite(o.bottom) || std::isfinite(o.top); }
 
 UavState own_state(const DecisionInput& in) { return {in.self.q, in.self.psi, in.self.V, in.self.hdot}; }
 
@@ -41,7 +49,8 @@ SafetyFilter::SafetyFilter(const SafetyFilterParams& params, const VehicleParams
       vehicle_(vehicle),
       dt_(dt),
       rollout_dt_(dt * std::max(1.0, std::round(kRolloutStep / dt))),
-      inflate_(vehicle.body_radius + params.margin) {}
+      inflate_(vehicle.body_radius + params.margin),
+      climb_reach_(std::max(vehicle.climb_max, -vehicle.glide_min)) {}
 
 Vec3 SafetyFilter::backup_command(const UavState& s, double heading, const Backup& backup, double dt) const {
   const Vec2 ahead(std::cos(s.psi), std::sin(s.psi));
@@ -52,12 +61,28 @@ Vec3 SafetyFilter::backup_command(const UavState& s, double heading, const Backu
   const double across = backup.circle ? std::copysign(limit, backup.turn)
                                       : std::clamp(s.V * wrap_angle(heading - s.psi) / dt, -limit, limit);
   const Vec2 u = (backup.fast ? p_.accel : -p_.accel) * ahead + across * left;
-  return {u.x(), u.y(), 0.0};
+  // The vertical channel is a double integrator (u_z is the climb rate's
+  // rate): reach the climb rate asked for in one step, at most at `accel`.
+  double climb_rate = s.hdot;
+  switch (backup.vertical) {
+    case VerticalBackup::keep: break;
+    case VerticalBackup::level: climb_rate = 0.0; break;
+    case VerticalBackup::climb: climb_rate = vehicle_.climb_max; break;
+    case VerticalBackup::descend: climb_rate = vehicle_.glide_min; break;
+  }
+  return {u.x(), u.y(), std::clamp((climb_rate - s.hdot) / dt, -p_.accel, p_.accel)};
+}
+
+bool SafetyFilter::reachable(const DecisionInput& in, const ObstacleEstimate& o) const {
+  const double horizon = p_.horizon + dt_;
+  const double across = (in.self.q.head<2>() - o.center).norm() - o.radius - inflate_;
+  return across <= (vehicle_.v_max + o.velocity.norm()) * horizon &&
+         o.vertical_gap(in.self.q.z()) - inflate_ <= climb_reach_ * horizon;
 }
 
 Rollout SafetyFilter::start(const DecisionInput& in, const Vec3* first) const {
   Rollout r{own_state(in), 0.0, std::numeric_limits<double>::infinity()};
-  if (first) fly(in, r, Vec3(first->x(), first->y(), 0.0), dt_);
+  if (first) fly(in, r, *first, dt_);
   return r;
 }
 
@@ -73,20 +98,30 @@ double SafetyFilter::backup_clearance(const DecisionInput& in, Rollout r, const 
   return r.worst;
 }
 
-BackupChoice SafetyFilter::choose_backup(const DecisionInput& in, const Vec3& u, const Vec3* first,
-                                         double floor) const {
+BackupChoice SafetyFilter::choose_backup(const DecisionInput& in, const Vec3& u, const Vec3* first, double floor,
+                                         VerticalBackup away) const {
   // Preference: least change first, on the side u turns to first.
   const double across = -std::sin(in.self.psi) * u.x() + std::cos(in.self.psi) * u.y();
   const double side = across < 0.0 ? -1.0 : 1.0;
   const double q = kPi / 4.0;
   const std::array<double, 8> turns = {0.0, side * q, side * 2 * q, -side * q, -side * 2 * q, side * 3 * q,
                                        -side * 3 * q, side * kPi};
+  // Vertically: level off, then climb or descend away, then the other way;
+  // only the climb rate held when altitude cannot matter.
+  const VerticalBackup toward = away == VerticalBackup::climb ? VerticalBackup::descend : VerticalBackup::climb;
+  const std::array<VerticalBackup, 3> verticals = {VerticalBackup::level, away, toward};
+  const std::span<const VerticalBackup> tried =
+      away == VerticalBackup::keep ? std::span<const VerticalBackup>(&away, 1) : std::span<const VerticalBackup>(verticals);
   const Rollout from = start(in, first);  // every backup starts where `first` leaves the UAV
   BackupChoice best{{}, -std::numeric_limits<double>::infinity(), false};
-  const auto consider = [&](const Backup& b) {
-    const double c = backup_clearance(in, from, b);
-    if (c > best.clearance) best = {b, c, c >= floor};
-    return best.safe;
+  const auto consider = [&](Backup b) {
+    for (VerticalBackup v : tried) {
+      b.vertical = v;
+      const double c = backup_clearance(in, from, b);
+      if (c > best.clearance) best = {b, c, c >= floor};
+      if (best.safe) return true;
+    }
+    return false;
   };
   for (double turn : turns)
     for (bool fast : {true, false})
@@ -98,11 +133,25 @@ BackupChoice SafetyFilter::choose_backup(const DecisionInput& in, const Vec3& u,
 
 Vec3 SafetyFilter::filter(const DecisionInput& in, const Vec3& u, FilterVerdict* verdict) const {
   FilterVerdict v;
-  // Nothing within what the UAV and the obstacles can close in one horizon: keep u.
-  v.in_reach = std::any_of(in.obstacles.begin(), in.obstacles.end(), [&](const ObstacleEstimate& o) {
-    const double closing = (vehicle_.v_max + o.velocity.norm()) * (p_.horizon + dt_);
-    return (in.self.q.head<2>() - o.center).norm() - o.radius - inflate_ <= closing;
-  });
+  // Nothing within what the UAV and the obstacles can close in one horizon:
+  // keep u. Among what is within it, the nearest estimate bounded vertically
+  // decides which way a backup climbs or descends first.
+  VerticalBackup away = VerticalBackup::keep;
+  double nearest = std::numeric_limits<double>::infinity();
+  for (const ObstacleEstimate& o : in.obstacles) {
+    if (!reachable(in, o)) continue;
+    v.in_reach = true;
+    if (!bounded(o)) continue;
+    v.vertical = true;
+    const double gap = std::max((in.self.q.head<2>() - o.center).norm() - o.radius, o.vertical_gap(in.self.q.z()));
+    if (gap >= nearest) continue;
+    nearest = gap;
+    // Below the middle of its span (or under an obstacle open above): descend.
+    const double middle = std::isfinite(o.bottom) && std::isfinite(o.top) ? 0.5 * (o.bottom + o.top)
+                          : std::isfinite(o.bottom)                       ? std::numeric_limits<double>::infinity()
+                                                                          : -std::numeric_limits<double>::infinity();
+    away = in.self.q.z() < middle ? VerticalBackup::descend : VerticalBackup::climb;
+  }
   Vec3 flown = u;
   if (v.in_reach) {
     // u is kept while it leaves a backup that is safe, or, inside the margin
@@ -110,14 +159,14 @@ Vec3 SafetyFilter::filter(const DecisionInput& in, const Vec3& u, FilterVerdict*
     // backup is safe now either, the one that gets closest is flown if it
     // does better than u followed by any backup.
     const double floor = std::min(0.0, clearance(in, in.self.q, 0.0, inflate_));
-    const BackupChoice after_u = choose_backup(in, u, &u, floor);
+    const BackupChoice after_u = choose_backup(in, u, &u, floor, away);
     if (!after_u.safe) {
-      const BackupChoice now = choose_backup(in, u, nullptr, floor);
+      const BackupChoice now = choose_backup(in, u, nullptr, floor, away);
       if (now.safe || now.clearance > after_u.clearance) {
         v.kept = false;
         v.backup = now.backup;
         const Vec3 c = backup_command(own_state(in), in.self.psi + now.backup.turn, now.backup, dt_);
-        flown = {c.x(), c.y(), u.z()};
+        flown = {c.x(), c.y(), now.backup.vertical == VerticalBackup::keep ? u.z() : c.z()};
       }
     }
   }

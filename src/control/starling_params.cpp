@@ -34,6 +34,7 @@ void StarlingParams::apply_profile(std::string_view profile) {
     evader_excludes_alignment = false;
     c_r_latch = false;
     evasion_priority = false;
+    vertical_extent = false;
   } else {
     assert(profile == "calibrated" || profile == "safe");
     geometry = PredictionGeometry::virtual_zone;
@@ -45,14 +46,17 @@ void StarlingParams::apply_profile(std::string_view profile) {
     evader_excludes_alignment = true;
     c_r_latch = true;
     evasion_priority = false;
+    vertical_extent = false;
     if (profile == "safe") {
       // docs/MODEL.md, "The safe profile": evasion outweighs the flock, the
       // turn to the tangent is commanded at the vehicle's turn limit, and
       // the flock's pull is that of the 7 nearest, not of everyone in range,
-      // and the safety filter keeps every command one that can be undone.
+      // what lies well above or below is not evaded, and the safety filter
+      // keeps every command one that can be undone.
       evasion_priority = true;
       c5 = 6.0;
       interaction = Interaction::topological;
+      vertical_extent = true;
       safety_filter.enabled = true;
     }
   }
@@ -108,6 +112,10 @@ void StarlingParams::visit(ParamVisitor& v) {
   v.flag("evasion_priority", evasion_priority,
          "safe profile: while evading, the position term keeps only the repulsion of neighbours closer than d, "
          "so the attraction of the flock cannot outweigh f_obs");
+  v.flag("vertical_extent", vertical_extent,
+         "read each obstacle estimate as a prism between its estimated bottom and top: one whose span, grown by "
+         "obstacle_clearance, does not reach the UAV's altitude is not evaded (false: every estimate is a tall "
+         "cylinder, A13)");
   v.choice("zone_reference", zone_reference, kZoneReferenceNames,
            "Decision 3: virtual zone = estimated radius + obstacle_clearance (surface) or R_d (centre)");
   v.choice("interaction", interaction, kInteractionNames,

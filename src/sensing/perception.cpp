@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "starling/sensing/vertical_extent.hpp"
 #include "starling/sensing/wall_chain.hpp"
 
 namespace starling {
@@ -53,7 +54,8 @@ void gather_best_rings(const RayFan& fan, int clusters, PerceptionScratch& s) {
 
 /// Fits a circle to each cluster. A rim hit at grazing incidence can fall beyond the
 /// breakpoint gap and split off; a cluster whose every point lies on another cluster's
-/// fitted circle is part of that obstacle and joins it (s.merged_into).
+/// fitted circle is part of that obstacle and joins it (s.merged_into), and the host's
+/// vertical extent grows to hold the part's.
 void fit_and_merge(const RayFan& fan, int clusters, const Vec2& viewpoint, double tolerance, PerceptionScratch& s) {
   s.clusters.resize(static_cast<std::size_t>(clusters));
   for (int c = 0; c < clusters; ++c) {
@@ -73,6 +75,9 @@ void fit_and_merge(const RayFan& fan, int clusters, const Vec2& viewpoint, doubl
         on_circle = on_circle && std::fabs((q - host.circle.center).norm() - host.circle.radius) <= tolerance;
       if (!on_circle) continue;
       s.merged_into[static_cast<std::size_t>(d)] = c;
+      VerticalExtent& into = s.extents[static_cast<std::size_t>(c)];
+      const VerticalExtent& part = s.extents[static_cast<std::size_t>(d)];
+      into = {std::min(into.bottom, part.bottom), std::max(into.top, part.top)};
       grew = true;
     }
     if (!grew) continue;
@@ -86,16 +91,25 @@ void fit_and_merge(const RayFan& fan, int clusters, const Vec2& viewpoint, doubl
 }
 
 /// What the tracker gets (s.measurements): the clusters that were not merged, a wall or a
-/// building (an unfitted, huge extent circle) as a chain of small circles.
+/// building (an unfitted, huge extent circle) as a chain of small circles, each with its
+/// cluster's vertical extent.
 void collect_measurements(int clusters, const Vec2& viewpoint, double tolerance, PerceptionScratch& s) {
   s.measurements.clear();
   for (int c = 0; c < clusters; ++c) {
     if (s.merged_into[static_cast<std::size_t>(c)] >= 0) continue;
-    const ClusterMeasurement& m = s.clusters[static_cast<std::size_t>(c)];
+    ClusterMeasurement& m = s.clusters[static_cast<std::size_t>(c)];
+    const VerticalExtent& extent = s.extents[static_cast<std::size_t>(c)];
+    m.bottom = extent.bottom;
+    m.top = extent.top;
+    const std::size_t first = s.measurements.size();
     if (may_be_wall(m.circle)) {
       sort_by_bearing(points_of(s, c), viewpoint, s.merged_points);
       if (is_polygonal(s.merged_points, tolerance, s.vertices)) {
         append_chain(s.merged_points, viewpoint, s.vertices, s.measurements);
+        for (std::size_t k = first; k < s.measurements.size(); ++k) {
+          s.measurements[k].bottom = extent.bottom;
+          s.measurements[k].top = extent.top;
+        }
         continue;
       }
     }
@@ -136,6 +150,8 @@ void Perception::update(const RayFan& fan, const SensorReading& reading, Percept
   for (std::size_t r = 0; r < n; ++r)
     if (std::isfinite(ranges[r])) s.points[r] = reading.origin + ranges[r] * fan.direction(r, cp, sp);
   const int clusters = segment_scan(fan, ranges, s.points, segmentation_, s.labels);
+  vertical_extents(fan, ranges, s.points, s.labels, clusters, reading.origin, config_.range, fit_tolerance_,
+                   s.extents);
 
   gather_best_rings(fan, clusters, s);
   fit_and_merge(fan, clusters, view.origin, fit_tolerance_, s);

@@ -59,6 +59,12 @@ int hits_in_last(std::uint32_t history, int n) {
 
 }  // namespace
 
+VerticalExtent Tracker::Track::extent() const {
+  VerticalExtent x = extents[0];
+  for (const VerticalExtent& e : extents) x = {std::min(x.bottom, e.bottom), std::max(x.top, e.top)};
+  return x;
+}
+
 void Tracker::predict(Track& track, double t) const {
   const double dt = t - track.time;
   if (dt <= 0.0) return;
@@ -92,6 +98,8 @@ void Tracker::predict(Track& track, double t) const {
 void Tracker::absorb(Track& track, const ClusterMeasurement& m, double t) const {
   track.hits = m.hits;
   track.last_seen = t;
+  std::copy_backward(track.extents.begin(), track.extents.end() - 1, track.extents.end());
+  track.extents[0] = {m.bottom, m.top};
   if (!m.circle.fitted) {
     // An extent circle is the best description of what was seen, but its
     // centre moves with the viewpoint: it never feeds the velocity.
@@ -208,6 +216,7 @@ void Tracker::update(const SensorView& view, std::span<const ClusterMeasurement>
     track.history = 1u;
     track.readings = 1;
     absorb(track, clusters[c], t);
+    track.extents.fill(track.extents[0]);  // no earlier readings: the first one in every slot
     tracks_.push_back(track);
   }
   for (Track& track : tracks_) {
@@ -229,6 +238,9 @@ void Tracker::reported_at(double t, std::vector<ObstacleEstimate>& out) const {
     e.radius = track.radius;
     e.velocity = track.velocity();
     e.hits = track.hits;
+    const VerticalExtent x = track.extent();
+    e.bottom = x.bottom;
+    e.top = x.top;
     out.push_back(e);
   }
 }

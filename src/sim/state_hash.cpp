@@ -73,6 +73,7 @@ class Hasher {
   void add(const LeaderState& l) { add(l.ref.q), add(l.ref.p), add(l.stopped); }
   void add(const ObstacleEstimate& e) {
     add(e.track_id), add(e.center), add(e.radius), add(e.velocity), add(e.distance), add(e.bearing), add(e.hits);
+    add(e.bottom), add(e.top);
   }
   void add(const SensorReading& r) { add(r.time), add(r.origin), add(r.heading), add(r.ranges); }
   void add(const Perception& p) { p.visit_state(*this); }

@@ -269,8 +269,7 @@ bool CollisionWorld::is_vertical_prism(int k) const {
 
 VerticalExtent CollisionWorld::vertical_extent(int k) const {
   const auto i = static_cast<std::size_t>(k);
-  const double half = impl_->specs[i].half_extents().z();
-  return {impl_->centers[i].z() - half, impl_->centers[i].z() + half};
+  return impl_->specs[i].vertical_extent_about(impl_->centers[i]);
 }
 
 RayHit CollisionWorld::cast_footprint(const Vec2& from, const Vec2& dir, double reach,

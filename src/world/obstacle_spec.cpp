@@ -124,4 +124,34 @@ double ObstacleSpec::cross_section_radius(double h, double t) const {
   return 0.0;
 }
 
+double ObstacleSpec::footprint_radius() const {
+  switch (shape) {
+    case ShapeType::cylinder:
+    case ShapeType::sphere:
+      return radius;
+    case ShapeType::box:
+      return 0.5 * std::hypot(size.x(), size.y());
+    case ShapeType::mesh: {
+      const Vec3 e = half_extents();
+      return std::hypot(e.x(), e.y());
+    }
+  }
+  return 0.0;
+}
+
+VerticalExtent ObstacleSpec::vertical_extent_about(const Vec3& center) const {
+  const double z = center.z();
+  switch (shape) {
+    case ShapeType::cylinder:
+      return {z - 0.5 * (z_max - z_min), z + 0.5 * (z_max - z_min)};  // centre: the middle of [z_min, z_max]
+    case ShapeType::sphere:
+      return {z - radius, z + radius};
+    case ShapeType::box:
+      return {z - 0.5 * size.z(), z + 0.5 * size.z()};
+    case ShapeType::mesh:
+      return {z + mesh->lo.z(), z + mesh->hi.z()};
+  }
+  return {z, z};
+}
+
 }  // namespace starling

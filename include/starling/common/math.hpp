@@ -25,6 +25,11 @@ inline Vec3 heading_unit(double theta) { return {std::cos(theta), std::sin(theta
 
 inline Vec2 horizontal(const Vec3& v) { return {v.x(), v.y()}; }
 
+/// The heights between which something lies, m (infinite where open).
+struct VerticalExtent {
+  double bottom = 0.0, top = 0.0;
+};
+
 inline bool all_finite(const Vec3& v) {
   return std::isfinite(v.x()) && std::isfinite(v.y()) && std::isfinite(v.z());
 }

@@ -9,6 +9,7 @@
 // cannot do. It sees only the DecisionInput: own state and obstacle estimates.
 
 #include <array>
+#include <cstdint>
 #include <memory>
 
 #include "starling/config/param_visitor.hpp"
@@ -27,15 +28,24 @@ struct SafetyFilterParams {
   void visit(ParamVisitor& v);
 };
 
+/// What a backup does with the climb rate: hold it (and, when flown, pass the
+/// controller's vertical command through: the choice when every estimate in
+/// reach is unbounded vertically, so altitude cannot matter), or level off,
+/// climb or descend at the vehicle's climb-rate limits, at `accel`.
+enum class VerticalBackup : std::uint8_t { keep, level, climb, descend };
+
 /// A backup manoeuvre, flown from where it starts: turn at the load-factor
 /// limit to `turn` (rad, CCW) off the heading it started on and hold that
 /// heading, or (`circle`) keep turning toward sign(turn); slowing toward v_min
-/// or (`fast`) speeding up toward v_max, at `accel`. Fast straight legs outrun
-/// a moving obstacle; a slow circle is the tightest a fixed wing can fly.
+/// or (`fast`) speeding up toward v_max, at `accel`; and `vertical`. Fast
+/// straight legs outrun a moving obstacle; a slow circle is the tightest a
+/// fixed wing can fly; climbing or descending leaves an obstacle's underside
+/// or top.
 struct Backup {
   double turn = 0.0;
   bool circle = false;
   bool fast = false;
+  VerticalBackup vertical = VerticalBackup::keep;
 };
 
 struct BackupChoice {
@@ -55,6 +65,7 @@ struct Rollout {
 /// What the filter decided at one step (tests and diagnostics).
 struct FilterVerdict {
   bool in_reach = false;  ///< some estimate could be reached within the horizon
+  bool vertical = false;  ///< one of those is bounded vertically: the backups climb, level off or descend
   bool kept = true;       ///< the controller's command was flown
   Backup backup;          ///< the manoeuvre flown instead, when not kept
 };
@@ -65,12 +76,15 @@ inline constexpr double kRolloutStep = 0.05;
 class SafetyFilter {
  public:
   SafetyFilter(const SafetyFilterParams& params, const VehicleParams& vehicle, double dt);
-  /// The command to fly instead of `u` (only its horizontal part changes).
+  /// The command to fly instead of `u`.
   Vec3 filter(const DecisionInput& in, const Vec3& u, FilterVerdict* verdict = nullptr) const;
   /// The first backup, in the order of preference for a command `u`, whose
   /// clearance after `first` (if any, flown for one step) is at least
   /// `floor`; if there is none, the one with the largest clearance.
-  BackupChoice choose_backup(const DecisionInput& in, const Vec3& u, const Vec3* first, double floor) const;
+  /// Each horizontal backup is tried levelling off, then climbing or
+  /// descending, `away` first; with `away` = keep, only holding the climb rate.
+  BackupChoice choose_backup(const DecisionInput& in, const Vec3& u, const Vec3* first, double floor,
+                             VerticalBackup away = VerticalBackup::keep) const;
 
  private:
   /// The flight so far when `first` (if any) has been flown for one step.
@@ -80,14 +94,18 @@ class SafetyFilter {
   /// Smallest clearance (m, surface distance less body and margin) over the
   /// horizon when `backup` is flown on from `r`.
   double backup_clearance(const DecisionInput& in, Rollout r, const Backup& backup) const;
-  /// The command that flies `backup` toward `heading` for one step of `dt`.
+  /// The command that flies `backup` toward `heading` for one step of `dt`
+  /// (its vertical part 0 for VerticalBackup::keep).
   Vec3 backup_command(const UavState& s, double heading, const Backup& backup, double dt) const;
+  /// Whether UAV and estimate could meet within the horizon (the filter's reach).
+  bool reachable(const DecisionInput& in, const ObstacleEstimate& o) const;
 
   SafetyFilterParams p_;
   VehicleParams vehicle_;
   double dt_;          ///< s, the model step: the first step of a rollout
   double rollout_dt_;  ///< s, the backup's steps: whole model steps, about kRolloutStep
   double inflate_;     ///< m, body radius + margin: what a clearance leaves out
+  double climb_reach_; ///< m/s, the fastest the UAV can change altitude either way
 };
 
 /// `inner` itself when the filter is disabled, else `inner` with its commands filtered.

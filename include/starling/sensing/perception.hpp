@@ -11,6 +11,7 @@
 #include "starling/sensing/range_sensor.hpp"
 #include "starling/sensing/segmentation.hpp"
 #include "starling/sensing/tracker.hpp"
+#include "starling/sensing/vertical_extent.hpp"
 
 namespace starling {
 
@@ -27,6 +28,7 @@ struct PerceptionScratch {
   std::vector<ClusterMeasurement> measurements;  ///< what the tracker gets (chains of walls expanded)
   std::vector<double> ranges;                    ///< the reading without its ground returns
   std::vector<std::size_t> vertices;             ///< a wall chain's polyline vertices
+  std::vector<VerticalExtent> extents;           ///< per cluster, its heights
 
   /// Room for a reading of `rays` (no cluster has more rays, nor a scan more clusters).
   void reserve(std::size_t rays) {
@@ -42,6 +44,7 @@ struct PerceptionScratch {
     measurements.reserve(rays);
     ranges.reserve(rays);
     vertices.reserve(rays);
+    extents.reserve(rays);
   }
 };
 

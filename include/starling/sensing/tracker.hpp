@@ -7,7 +7,9 @@
 // only; track ids are perception's own.
 
 #include <Eigen/Core>
+#include <array>
 #include <cstdint>
+#include <limits>
 #include <span>
 #include <vector>
 
@@ -24,6 +26,9 @@ struct ClusterMeasurement {
   /// A wall chain's link: the unit normal of the face it lies on (toward the
   /// sensor), along which the face's motion is seen; zero for other clusters.
   Vec2 face_normal = Vec2::Zero();
+  /// m, the heights between which the obstacle may lie (open: infinite).
+  double bottom = -std::numeric_limits<double>::infinity();
+  double top = std::numeric_limits<double>::infinity();
 };
 
 /// Running totals of one tracker, for the run summary.
@@ -54,6 +59,9 @@ struct TrackerParams {
   static TrackerParams from(const SensorConfig& c);
 };
 
+/// Associated readings whose vertical extents a track unites.
+inline constexpr std::size_t kExtentReadings = 3;
+
 class Tracker {
  public:
   explicit Tracker(const TrackerParams& params) : params_(params) {}
@@ -82,6 +90,7 @@ class Tracker {
       v("fitted_radius", t.fitted_radius), v("fits", t.fits), v("hits", t.hits), v("history", t.history);
       v("readings", t.readings), v("misses", t.misses), v("confirmed", t.confirmed), v("last_seen", t.last_seen);
       v("face", t.face), v("face_normal", t.face_normal), v("f", t.f), v("Pf", t.Pf);
+      for (const VerticalExtent& x : t.extents) v("bottom", x.bottom), v("top", x.top);
     }
   }
   /// Room for this many tracks (and their association scratch).
@@ -110,6 +119,11 @@ class Tracker {
     int misses = 0;                 ///< consecutive misses in view
     bool confirmed = false;
     double last_seen = 0.0;
+    /// m, the vertical extents of the last kExtentReadings associated clusters,
+    /// newest first; the track reports their union, so one reading whose ray
+    /// above a hit dropped out does not make a column look short.
+    std::array<VerticalExtent, kExtentReadings> extents{};
+    VerticalExtent extent() const;
     // A face's motion along its normal, from wall-chain links (fitted circles
     // take precedence): offset along face_normal and its rate, and covariance.
     bool face = false;

@@ -44,10 +44,6 @@ struct ContactReport {
 /// m, default chord error of the ray-target tessellation.
 inline constexpr double kDefaultRayMeshTolerance = 2e-4;
 
-struct VerticalExtent {
-  double bottom = 0.0, top = 0.0;  ///< m
-};
-
 struct HorizontalBound {
   Vec2 center = Vec2::Zero();  ///< m
   double radius = 0.0;         ///< m

@@ -53,6 +53,11 @@ struct ObstacleSpec {
   /// a box is described by its circumscribed circle, a mesh by the circle
   /// about its origin that contains its footprint.
   double cross_section_radius(double h, double t) const;
+  /// Radius of the smallest circle about the centre that holds every
+  /// cross-section (the widest one's radius, as cross_section_radius reads it).
+  double footprint_radius() const;
+  /// Lowest and highest heights of the obstacle with its centre at `center`.
+  VerticalExtent vertical_extent_about(const Vec3& center) const;
   /// Half extents of the axis-aligned bounding box about the centre, m (a
   /// mesh's box is the smallest one centred on its origin that holds it).
   Vec3 half_extents() const;

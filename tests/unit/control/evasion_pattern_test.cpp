@@ -119,6 +119,22 @@ TEST(Rotation, TurnsTheShorterWayRound) {
   EXPECT_NEAR(right.theta, -std::asin(15.0 / 20.0), 1e-12);
 }
 
+TEST(EvasionVerticalExtent, AnObstacleWellBelowIsNotEvadedWithTheKeyOn) {
+  StarlingParams p = profile("calibrated");
+  SelfState self;
+  self.q = Vec3(0, 0, 50);
+  self.p = Vec3(8, 0, 0);
+  // Dead ahead, its top 6 m below the UAV: beyond obstacle_clearance (5 m).
+  ObstacleEstimate low = cylinder(0, {20, 0});
+  low.bottom = 20.0, low.top = 44.0;
+  std::vector<ObstacleEstimate> obstacles = {low};
+  EXPECT_TRUE(evasion_pattern(p, settings(p), self, obstacles, nullptr).gamma) << "A13: a tall column";
+  p.vertical_extent = true;
+  EXPECT_FALSE(evasion_pattern(p, settings(p), self, obstacles, nullptr).gamma);
+  obstacles[0].top = 46.0;  // within the clearance: evaded
+  EXPECT_TRUE(evasion_pattern(p, settings(p), self, obstacles, nullptr).gamma);
+}
+
 TEST(Rotation, FixedPoliciesIgnoreTheSide) {
   EXPECT_EQ(rotation_direction(RotationPolicy::nearest, 0.1), 1);
   EXPECT_EQ(rotation_direction(RotationPolicy::nearest, -0.1), -1);

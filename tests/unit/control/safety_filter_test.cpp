@@ -43,11 +43,27 @@ ObstacleEstimate circle(const Vec2& centre, double radius, const Vec2& velocity 
   return o;
 }
 
-/// A nominal controller that flies at `goal` at full speed, whatever lies between.
-Vec3 seek(const UavState& s, const Vec2& goal, const VehicleParams& v) {
-  const Vec2 wanted = (goal - s.position.head<2>()).normalized() * v.v_max;
+/// A prism estimate: the circle between `bottom` and `top`.
+ObstacleEstimate prism(const Vec2& centre, double radius, double bottom, double top) {
+  ObstacleEstimate o = circle(centre, radius);
+  o.bottom = bottom;
+  o.top = top;
+  return o;
+}
+
+/// m, from p to the prism of an estimate (the obstacle these tests fly among).
+double distance_to(const ObstacleEstimate& o, const Vec3& p) {
+  const double across = (p.head<2>() - o.center).norm() - o.radius;
+  const double up = o.vertical_gap(p.z());
+  return across > 0.0 && up > 0.0 ? std::hypot(across, up) : std::max(across, up);
+}
+
+/// A nominal controller that flies at `goal` at full speed and to its
+/// altitude, whatever lies between.
+Vec3 seek(const UavState& s, const Vec3& goal, const VehicleParams& v) {
+  const Vec2 wanted = (goal.head<2>() - s.position.head<2>()).normalized() * v.v_max;
   const Vec2 u = 2.0 * (wanted - velocity_vector(s).head<2>());
-  return {u.x(), u.y(), 0.0};
+  return {u.x(), u.y(), 1.0 * (goal.z() - s.position.z()) - 2.0 * s.hdot};
 }
 
 struct Flight {
@@ -56,7 +72,7 @@ struct Flight {
 };
 
 /// Flies `seconds` from `s` seeking `goal`, the obstacles moving on, with or without the filter.
-Flight fly(UavState s, std::vector<ObstacleEstimate> obstacles, const Vec2& goal, double seconds, bool filtered) {
+Flight fly(UavState s, std::vector<ObstacleEstimate> obstacles, const Vec3& goal, double seconds, bool filtered) {
   const VehicleParams vehicle;
   const SafetyFilter filter(enabled(), vehicle, kDt);
   Flight f;
@@ -70,7 +86,7 @@ Flight fly(UavState s, std::vector<ObstacleEstimate> obstacles, const Vec2& goal
     s = integrate(s, solve_instruction(s, u, vehicle), vehicle, kDt);
     for (ObstacleEstimate& o : obstacles) o.center += kDt * o.velocity;
     for (const ObstacleEstimate& o : obstacles)
-      f.closest = std::min(f.closest, (s.position.head<2>() - o.center).norm() - o.radius - vehicle.body_radius);
+      f.closest = std::min(f.closest, distance_to(o, s.position) - vehicle.body_radius);
   }
   return f;
 }
@@ -101,9 +117,9 @@ TEST(SafetyFilter, KeepsACommandThatFliesPastAnObstacle) {
 TEST(SafetyFilter, AUavSentIntoACylinderTurnsAwayInTime) {
   // Straight at a cylinder whose surface is 12 m ahead, at full speed, goal behind it.
   const std::vector<ObstacleEstimate> ahead = {circle({17, 0.3}, 5)};
-  const Flight unfiltered = fly(heading_east(15), ahead, {60, 0}, 4.0, false);
+  const Flight unfiltered = fly(heading_east(15), ahead, {60, 0, 0}, 4.0, false);
   ASSERT_LT(unfiltered.closest, 0.0) << "the nominal controller must collide for this test to mean something";
-  const Flight filtered = fly(heading_east(15), ahead, {60, 0}, 4.0, true);
+  const Flight filtered = fly(heading_east(15), ahead, {60, 0, 0}, 4.0, true);
   EXPECT_GT(filtered.closest, 0.0);
   EXPECT_GT(filtered.overridden, 0);
 }
@@ -113,16 +129,16 @@ TEST(SafetyFilter, AUavBetweenTwoWallsOfCirclesStaysOutOfBoth) {
   std::vector<ObstacleEstimate> wall;
   for (int k = -6; k <= 6; ++k) wall.push_back(circle({25, 2.0 * k}, 1.0));
   for (int k = 0; k < 8; ++k) wall.push_back(circle({25 - 2.0 * k, 12}, 1.0));
-  const Flight filtered = fly(heading_east(15), wall, {80, 0}, 6.0, true);
+  const Flight filtered = fly(heading_east(15), wall, {80, 0, 0}, 6.0, true);
   EXPECT_GT(filtered.closest, 0.0);
 }
 
 TEST(SafetyFilter, AMovingObstacleComingHeadOnIsAvoided) {
   // Closing at 15 + 8 m/s, 20 m apart, the centre a little off the UAV's line.
   const std::vector<ObstacleEstimate> threat = {circle({26, 1.0}, 4, {-8, 0})};
-  const Flight unfiltered = fly(heading_east(15), threat, {100, 0}, 3.0, false);
+  const Flight unfiltered = fly(heading_east(15), threat, {100, 0, 0}, 3.0, false);
   ASSERT_LT(unfiltered.closest, 0.0);
-  const Flight filtered = fly(heading_east(15), threat, {100, 0}, 3.0, true);
+  const Flight filtered = fly(heading_east(15), threat, {100, 0, 0}, 3.0, true);
   EXPECT_GT(filtered.closest, 0.0);
 }
 
@@ -145,13 +161,45 @@ TEST(SafetyFilter, AUavInsideTheMarginMayLeaveButNotGoDeeper) {
 /// command that flies on straight gets closer, so the filter flies a backup.
 std::vector<ObstacleEstimate> just_ahead() { return {circle({4.2, 0}, 3)}; }
 
-TEST(SafetyFilter, LeavesTheVerticalCommandAlone) {
+TEST(SafetyFilter, LeavesTheVerticalCommandAloneAmongTallColumns) {
   const SafetyFilter filter(enabled(), VehicleParams{}, kDt);
   const std::vector<ObstacleEstimate> ahead = just_ahead();
   FilterVerdict verdict;
   const Vec3 flown = filter.filter(input(heading_east(15), ahead), Vec3(0, 0, 1.5), &verdict);
   ASSERT_FALSE(verdict.kept);
   EXPECT_EQ(flown.z(), 1.5);
+}
+
+TEST(SafetyFilter, AUavClimbingUnderABoxStaysOutOfItsUnderside) {
+  // Already under a box 40 m across whose underside is 3 m above it, seeking
+  // an altitude 10 m up: no turn takes it out from under in time, and a filter
+  // that read the box as a tall column would see it deep inside already.
+  const std::vector<ObstacleEstimate> box = {prism({10, 0}, 20, 3, 20)};
+  const UavState start = heading_east(12);
+  const Flight unfiltered = fly(start, box, {100, 0, 10}, 4.0, false);
+  ASSERT_LT(unfiltered.closest, 0.0) << "the nominal controller must climb into it for this test to mean something";
+  const Flight filtered = fly(start, box, {100, 0, 10}, 4.0, true);
+  EXPECT_GT(filtered.closest, 0.0);
+  EXPECT_GT(filtered.overridden, 0);
+}
+
+TEST(SafetyFilter, AUavDescendingOverABoxStaysOffItsTop) {
+  const std::vector<ObstacleEstimate> box = {prism({10, 0}, 20, -20, -3)};
+  const UavState start = heading_east(12);
+  const Flight unfiltered = fly(start, box, {100, 0, -10}, 4.0, false);
+  ASSERT_LT(unfiltered.closest, 0.0);
+  const Flight filtered = fly(start, box, {100, 0, -10}, 4.0, true);
+  EXPECT_GT(filtered.closest, 0.0);
+}
+
+TEST(SafetyFilter, AnObstacleFarBelowIsOutOfReach) {
+  // 30 m under the UAV: more than a horizon of the steepest glide.
+  const SafetyFilter filter(enabled(), VehicleParams{}, kDt);
+  const std::vector<ObstacleEstimate> below = {prism({5, 0}, 10, -60, -30)};
+  FilterVerdict verdict;
+  const Vec3 u(0, 0, -3);
+  EXPECT_EQ(filter.filter(input(heading_east(12), below), u, &verdict), u);
+  EXPECT_FALSE(verdict.in_reach);
 }
 
 TEST(SafetyFilter, WrapsAnyControllerAndIsOffByDefault) {

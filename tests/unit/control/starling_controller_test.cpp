@@ -142,7 +142,7 @@ TEST(StarlingController, EvasionSwitchesNavigationOffAndIsRecorded) {
   EXPECT_NEAR((t.f_neg - Vec3(-30, 0, 0)).norm(), 0.0, 1e-12);  // -c6 (q - q_L)
 }
 
-TEST(StarlingProfiles, SafeIsCalibratedWithEvasionPriorityTheTurnGainTopologicalInteractionAndTheFilter) {
+TEST(StarlingProfiles, SafeIsCalibratedWithEvasionPriorityTheTurnGainTopologyVerticalExtentAndTheFilter) {
   StarlingParams calibrated, safe;
   safe.apply_profile("safe");
   EXPECT_TRUE(safe.evasion_priority);
@@ -152,12 +152,14 @@ TEST(StarlingProfiles, SafeIsCalibratedWithEvasionPriorityTheTurnGainTopological
   EXPECT_EQ(calibrated.interaction, Interaction::metric);
   EXPECT_TRUE(safe.safety_filter.enabled);
   EXPECT_FALSE(calibrated.safety_filter.enabled);
+  EXPECT_TRUE(safe.vertical_extent);
+  EXPECT_FALSE(calibrated.vertical_extent);
   // Nothing else differs: compare every key through a scenario's resolved YAML.
   const char* base = "duration: 1\nleader: {start: [0, 0, 0], velocity: [6, 6, 4]}\n";
   const Scenario a = parse_scenario(std::string(base) + "controller: {type: starling}\n", "a");
   const Scenario b = parse_scenario(
       std::string(base) + "controller: {type: starling, profile: safe, evasion_priority: false, c5: 2, interaction: metric, "
-                  "safety_filter: false}\n",
+                  "vertical_extent: false, safety_filter: false}\n",
       "a");
   std::string ya = scenario_to_yaml(a), yb = scenario_to_yaml(b);
   yb.replace(yb.find("profile: safe"), 13, "profile: calibrated");

@@ -1,6 +1,6 @@
 // The oracle sensor on a mesh: its nearest point at the UAV's altitude, as a
-// chain-link-sized circle whose near side touches that point; nothing from
-// above the mesh.
+// chain-link-sized circle whose near side touches that point; from above the
+// mesh, the cross-section nearest the UAV's altitude.
 
 #include <gtest/gtest.h>
 
@@ -31,8 +31,13 @@ TEST(OracleMesh, ANearestPointEstimateTouchesTheFace) {
   EXPECT_NEAR(out[0].distance - out[0].radius, 4.0, 1e-12);
   EXPECT_NEAR(out[0].radius, kChainLinkRadius, 1e-12);
   EXPECT_NEAR(out[0].bearing, kPi / 2, 1e-12);
-  oracle_estimates(obstacles, 0.0, {4, 15, 35}, 15.0, out);  // above the roof: no cross-section
-  EXPECT_TRUE(out.empty());
+  EXPECT_DOUBLE_EQ(out[0].bottom, 0.0);
+  EXPECT_DOUBLE_EQ(out[0].top, 30.0);
+  // 5 m above the roof: the cross-section just under it, with the same span.
+  oracle_estimates(obstacles, 0.0, {4, 15, 35}, 15.0, out);
+  ASSERT_EQ(out.size(), 1u);
+  EXPECT_NEAR(out[0].distance - out[0].radius, 4.0, 1e-9);
+  EXPECT_DOUBLE_EQ(out[0].top, 30.0);
 }
 
 }  // namespace
