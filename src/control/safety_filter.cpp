@@ -22,18 +22,24 @@ void SafetyFilterParams::visit(ParamVisitor& v) {
 
 namespace {
 
-/// Clearance of position q to every estimate moved on by its velocity for `t`
-/// seconds: distance to the estimate's prism (its circle between its bottom
-/// and top; the horizontal distance where those are open) less `inflate`
-/// (body + margin).
-double clearance(const DecisionInput& in, const Vec3& q, double t, double inflate) {
+/// m, from position q to the prism of estimate o moved on by its velocity
+/// for `t` seconds (its circle between its bottom and top; the horizontal
+/// distance where those are open).
+double prism_distance(const ObstacleEstimate& o, const Vec3& q, double t) {
+  const Vec2 centre = o.center + t * o.velocity;
+  const double across = (q.head<2>() - centre).norm() - o.radius;
+  const double up = o.vertical_gap(q.z());
+  return across > 0.0 && up > 0.0 ? std::hypot(across, up) : std::max(across, up);
+}
+
+/// Clearance of position q at time t to every estimate in reach: the
+/// smallest prism distance less `inflate` (body + margin).
+double clearance(const Surroundings& around, const Vec3& q, double t, double inflate) {
   double c = std::numeric_limits<double>::infinity();
-  for (const ObstacleEstimate& o : in.obstacles) {
-    const Vec2 centre = o.center + t * o.velocity;
-    const double across = (q.head<2>() - centre).norm() - o.radius;
-    const double up = o.vertical_gap(q.z());
-    const double d = across > 0.0 && up > 0.0 ? std::hypot(across, up) : std::max(across, up);
-    c = std::min(c, d - inflate);
+  if (around.overflow) {
+    for (const ObstacleEstimate& o : around.all) c = std::min(c, prism_distance(o, q, t) - inflate);
+  } else {
+    for (std::size_t k = 0; k < around.count; ++k) c = std::min(c, prism_distance(*around.near[k], q, t) - inflate);
   }
   return c;
 }
@@ -74,34 +80,38 @@ Vec3 SafetyFilter::backup_command(const UavState& s, double heading, const Backu
 }
 
 bool SafetyFilter::reachable(const DecisionInput& in, const ObstacleEstimate& o) const {
-  const double horizon = p_.horizon + dt_;
+  // The last rollout step ends before horizon + rollout_dt_ (the first step
+  // is dt_ <= rollout_dt_); a UAV moves at most v_max horizontally and
+  // climb_reach_ vertically, the estimate at its velocity.
+  const double horizon = p_.horizon + rollout_dt_;
   const double across = (in.self.q.head<2>() - o.center).norm() - o.radius - inflate_;
   return across <= (vehicle_.v_max + o.velocity.norm()) * horizon &&
          o.vertical_gap(in.self.q.z()) - inflate_ <= climb_reach_ * horizon;
 }
 
-Rollout SafetyFilter::start(const DecisionInput& in, const Vec3* first) const {
-  Rollout r{own_state(in), 0.0, std::numeric_limits<double>::infinity()};
-  if (first) fly(in, r, *first, dt_);
+Rollout SafetyFilter::start(const Surroundings& around, const Vec3* first) const {
+  Rollout r{around.self, 0.0, std::numeric_limits<double>::infinity()};
+  if (first) fly(around, r, *first, dt_);
   return r;
 }
 
-void SafetyFilter::fly(const DecisionInput& in, Rollout& r, const Vec3& u, double dt) const {
+void SafetyFilter::fly(const Surroundings& around, Rollout& r, const Vec3& u, double dt) const {
   r.state = integrate(r.state, solve_instruction(r.state, u, vehicle_), vehicle_, dt);
   r.t += dt;
-  r.worst = std::min(r.worst, clearance(in, r.state.position, r.t, inflate_));
+  r.worst = std::min(r.worst, clearance(around, r.state.position, r.t, inflate_));
 }
 
-double SafetyFilter::backup_clearance(const DecisionInput& in, Rollout r, const Backup& backup) const {
+double SafetyFilter::backup_clearance(const Surroundings& around, Rollout r, const Backup& backup) const {
   const double heading = r.state.psi + backup.turn;
-  while (r.t < p_.horizon) fly(in, r, backup_command(r.state, heading, backup, rollout_dt_), rollout_dt_);
+  while (r.t < p_.horizon) fly(around, r, backup_command(r.state, heading, backup, rollout_dt_), rollout_dt_);
   return r.worst;
 }
 
-BackupChoice SafetyFilter::choose_backup(const DecisionInput& in, const Vec3& u, const Vec3* first, double floor,
+BackupChoice SafetyFilter::choose_backup(const Surroundings& around, const Vec3& u, const Vec3* first, double floor,
                                          VerticalBackup away) const {
   // Preference: least change first, on the side u turns to first.
-  const double across = -std::sin(in.self.psi) * u.x() + std::cos(in.self.psi) * u.y();
+  const double psi = around.self.psi;
+  const double across = -std::sin(psi) * u.x() + std::cos(psi) * u.y();
   const double side = across < 0.0 ? -1.0 : 1.0;
   const double q = kPi / 4.0;
   const std::array<double, 8> turns = {0.0, side * q, side * 2 * q, -side * q, -side * 2 * q, side * 3 * q,
@@ -112,12 +122,12 @@ BackupChoice SafetyFilter::choose_backup(const DecisionInput& in, const Vec3& u,
   const std::array<VerticalBackup, 3> verticals = {VerticalBackup::level, away, toward};
   const std::span<const VerticalBackup> tried =
       away == VerticalBackup::keep ? std::span<const VerticalBackup>(&away, 1) : std::span<const VerticalBackup>(verticals);
-  const Rollout from = start(in, first);  // every backup starts where `first` leaves the UAV
+  const Rollout from = start(around, first);  // every backup starts where `first` leaves the UAV
   BackupChoice best{{}, -std::numeric_limits<double>::infinity(), false};
   const auto consider = [&](Backup b) {
     for (VerticalBackup v : tried) {
       b.vertical = v;
-      const double c = backup_clearance(in, from, b);
+      const double c = backup_clearance(around, from, b);
       if (c > best.clearance) best = {b, c, c >= floor};
       if (best.safe) return true;
     }
@@ -136,13 +146,18 @@ Vec3 SafetyFilter::filter(const DecisionInput& in, const Vec3& u, FilterVerdict*
   // Nothing within what the UAV and the obstacles can close in one horizon:
   // keep u. Among what is within it, the nearest estimate bounded vertically
   // decides which way a backup climbs or descends first.
+  Surroundings around;
+  around.self = own_state(in);
+  around.all = in.obstacles;
   VerticalBackup away = VerticalBackup::keep;
   double nearest = std::numeric_limits<double>::infinity();
   for (const ObstacleEstimate& o : in.obstacles) {
     if (!reachable(in, o)) continue;
-    v.in_reach = true;
+    if (around.count < Surroundings::kCapacity)
+      around.near[around.count++] = &o;
+    else
+      around.overflow = true;
     if (!bounded(o)) continue;
-    v.vertical = true;
     const double gap = std::max((in.self.q.head<2>() - o.center).norm() - o.radius, o.vertical_gap(in.self.q.z()));
     if (gap >= nearest) continue;
     nearest = gap;
@@ -152,20 +167,22 @@ Vec3 SafetyFilter::filter(const DecisionInput& in, const Vec3& u, FilterVerdict*
                                                                           : -std::numeric_limits<double>::infinity();
     away = in.self.q.z() < middle ? VerticalBackup::descend : VerticalBackup::climb;
   }
+  v.in_reach = around.count > 0;
+  v.vertical = away != VerticalBackup::keep;
   Vec3 flown = u;
   if (v.in_reach) {
     // u is kept while it leaves a backup that is safe, or, inside the margin
     // already, one that gets no worse (a UAV must be able to leave). When no
     // backup is safe now either, the one that gets closest is flown if it
     // does better than u followed by any backup.
-    const double floor = std::min(0.0, clearance(in, in.self.q, 0.0, inflate_));
-    const BackupChoice after_u = choose_backup(in, u, &u, floor, away);
+    const double floor = std::min(0.0, clearance(around, in.self.q, 0.0, inflate_));
+    const BackupChoice after_u = choose_backup(around, u, &u, floor, away);
     if (!after_u.safe) {
-      const BackupChoice now = choose_backup(in, u, nullptr, floor, away);
+      const BackupChoice now = choose_backup(around, u, nullptr, floor, away);
       if (now.safe || now.clearance > after_u.clearance) {
         v.kept = false;
         v.backup = now.backup;
-        const Vec3 c = backup_command(own_state(in), in.self.psi + now.backup.turn, now.backup, dt_);
+        const Vec3 c = backup_command(around.self, in.self.psi + now.backup.turn, now.backup, dt_);
         flown = {c.x(), c.y(), now.backup.vertical == VerticalBackup::keep ? u.z() : c.z()};
       }
     }

@@ -11,6 +11,7 @@
 #include <array>
 #include <cstdint>
 #include <memory>
+#include <span>
 
 #include "starling/config/param_visitor.hpp"
 #include "starling/control/controller.hpp"
@@ -73,31 +74,45 @@ struct FilterVerdict {
 /// s, about the step of a backup rollout (a whole number of model steps).
 inline constexpr double kRolloutStep = 0.05;
 
+/// What the backups are checked against: the UAV's own state and the
+/// estimates within the filter's reach. The others stay farther than the
+/// margin over the whole horizon, so they can decide nothing (docs/MODEL.md,
+/// "The safety filter"); leaving them out of the rollouts changes no output.
+struct Surroundings {
+  static constexpr std::size_t kCapacity = 32;
+  UavState self;
+  std::array<const ObstacleEstimate*, kCapacity> near{};  ///< the estimates in reach, in input order
+  std::size_t count = 0;
+  std::span<const ObstacleEstimate> all;  ///< checked instead when more than kCapacity are in reach
+  bool overflow = false;
+};
+
 class SafetyFilter {
  public:
   SafetyFilter(const SafetyFilterParams& params, const VehicleParams& vehicle, double dt);
   /// The command to fly instead of `u`.
   Vec3 filter(const DecisionInput& in, const Vec3& u, FilterVerdict* verdict = nullptr) const;
+
+ private:
   /// The first backup, in the order of preference for a command `u`, whose
   /// clearance after `first` (if any, flown for one step) is at least
   /// `floor`; if there is none, the one with the largest clearance.
   /// Each horizontal backup is tried levelling off, then climbing or
   /// descending, `away` first; with `away` = keep, only holding the climb rate.
-  BackupChoice choose_backup(const DecisionInput& in, const Vec3& u, const Vec3* first, double floor,
-                             VerticalBackup away = VerticalBackup::keep) const;
-
- private:
+  BackupChoice choose_backup(const Surroundings& around, const Vec3& u, const Vec3* first, double floor,
+                             VerticalBackup away) const;
   /// The flight so far when `first` (if any) has been flown for one step.
-  Rollout start(const DecisionInput& in, const Vec3* first) const;
+  Rollout start(const Surroundings& around, const Vec3* first) const;
   /// One step of `u` for dt.
-  void fly(const DecisionInput& in, Rollout& r, const Vec3& u, double dt) const;
+  void fly(const Surroundings& around, Rollout& r, const Vec3& u, double dt) const;
   /// Smallest clearance (m, surface distance less body and margin) over the
   /// horizon when `backup` is flown on from `r`.
-  double backup_clearance(const DecisionInput& in, Rollout r, const Backup& backup) const;
+  double backup_clearance(const Surroundings& around, Rollout r, const Backup& backup) const;
   /// The command that flies `backup` toward `heading` for one step of `dt`
   /// (its vertical part 0 for VerticalBackup::keep).
   Vec3 backup_command(const UavState& s, double heading, const Backup& backup, double dt) const;
-  /// Whether UAV and estimate could meet within the horizon (the filter's reach).
+  /// Whether UAV and estimate could come within the margin of each other
+  /// before the last rollout step (the filter's reach).
   bool reachable(const DecisionInput& in, const ObstacleEstimate& o) const;
 
   SafetyFilterParams p_;
