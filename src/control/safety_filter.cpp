@@ -101,9 +101,11 @@ void SafetyFilter::fly(const Surroundings& around, Rollout& r, const Vec3& u, do
   r.worst = std::min(r.worst, clearance(around, r.state.position, r.t, inflate_));
 }
 
-double SafetyFilter::backup_clearance(const Surroundings& around, Rollout r, const Backup& backup) const {
+double SafetyFilter::backup_clearance(const Surroundings& around, Rollout r, const Backup& backup,
+                                      double give_up) const {
   const double heading = r.state.psi + backup.turn;
-  while (r.t < p_.horizon) fly(around, r, backup_command(r.state, heading, backup, rollout_dt_), rollout_dt_);
+  while (r.t < p_.horizon && r.worst > give_up)
+    fly(around, r, backup_command(r.state, heading, backup, rollout_dt_), rollout_dt_);
   return r.worst;
 }
 
@@ -127,7 +129,9 @@ BackupChoice SafetyFilter::choose_backup(const Surroundings& around, const Vec3&
   const auto consider = [&](Backup b) {
     for (VerticalBackup v : tried) {
       b.vertical = v;
-      const double c = backup_clearance(around, from, b);
+      // The best so far is unsafe (else it was returned): a backup that
+      // falls to its clearance can no longer be chosen, so stop flying it.
+      const double c = backup_clearance(around, from, b, best.clearance);
       if (c > best.clearance) best = {b, c, c >= floor};
       if (best.safe) return true;
     }

@@ -106,8 +106,9 @@ class SafetyFilter {
   /// One step of `u` for dt.
   void fly(const Surroundings& around, Rollout& r, const Vec3& u, double dt) const;
   /// Smallest clearance (m, surface distance less body and margin) over the
-  /// horizon when `backup` is flown on from `r`.
-  double backup_clearance(const Surroundings& around, Rollout r, const Backup& backup) const;
+  /// horizon when `backup` is flown on from `r`, or the first one at or
+  /// below `give_up`.
+  double backup_clearance(const Surroundings& around, Rollout r, const Backup& backup, double give_up) const;
   /// The command that flies `backup` toward `heading` for one step of `dt`
   /// (its vertical part 0 for VerticalBackup::keep).
   Vec3 backup_command(const UavState& s, double heading, const Backup& backup, double dt) const;
