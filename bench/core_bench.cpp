@@ -1,6 +1,6 @@
 // Benchmarks of the simulation core: one full step at several swarm sizes,
 // and the phases that dominate it (neighbour search, the topological set,
-// sensing, contacts, the metrics' clearances).
+// sensing, the safety filter, contacts, the metrics' clearances).
 // Swarms keep the paper's density as they grow: the initial box scales with
 // the cube root of the count.
 
@@ -10,6 +10,7 @@
 #include <string>
 
 #include "starling/common/rng.hpp"
+#include "starling/control/safety_filter.hpp"
 #include "starling/control/topological_set.hpp"
 #include "starling/metrics/metrics.hpp"
 #include "starling/scenario/load_scenario.hpp"
@@ -101,6 +102,32 @@ void BM_TopologicalSet(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(nearest_neighbours(Vec3::Zero(), inbox, 15.0, 7, buffer).data());
 }
 BENCHMARK(BM_TopologicalSet)->Arg(30)->Arg(100)->Arg(300)->Unit(benchmark::kMicrosecond);
+
+/// The safety filter's decision for one UAV flying at 12 m/s into a patch of
+/// six columns and two boxes (bounded above and below), all within its reach,
+/// with a command that turns it toward them.
+void BM_SafetyFilter(benchmark::State& state) {
+  SafetyFilterParams params;
+  params.enabled = true;
+  const SafetyFilter filter(params, VehicleParams{}, 0.025);
+  std::vector<ObstacleEstimate> estimates;
+  for (int k = 0; k < 8; ++k) {
+    ObstacleEstimate e;
+    e.track_id = k;
+    e.center = Vec2(12.0 + 6.0 * (k % 4), -9.0 + 6.0 * (k / 4));
+    e.radius = 2.5;
+    if (k >= 6) e.bottom = 3.0, e.top = 15.0;
+    estimates.push_back(e);
+  }
+  DecisionInput in;
+  in.self.q = Vec3::Zero();
+  in.self.V = 12.0;
+  in.self.p = Vec3(12.0, 0.0, 0.0);
+  in.obstacles = estimates;
+  const Vec3 u(0.0, -30.0, 2.0);
+  for (auto _ : state) benchmark::DoNotOptimize(filter.filter(in, u));
+}
+BENCHMARK(BM_SafetyFilter)->Unit(benchmark::kMicrosecond);
 
 /// The metrics' obstacle clearances of murmuration's 10,000 UAVs among its 240 cylinders, one block.
 void BM_Clearances(benchmark::State& state) {
