@@ -30,7 +30,7 @@ RayFan::RayFan(const SensorConfig& config) {
     const double e = rings_ == 1 ? 0.0 : -0.5 * spread + spread * j / (rings_ - 1);
     for (int c = 0; c < columns_; ++c) {
       const double a = azimuths[static_cast<std::size_t>(c)];
-      rays_.push_back({a, e, std::cos(a), std::sin(a), std::cos(e), std::sin(e), j, c});
+      rays_.push_back({a, e, std::cos(a), std::sin(a), std::cos(e), std::sin(e), j, c, std::tan(e)});
     }
   }
 }

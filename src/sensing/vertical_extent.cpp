@@ -21,11 +21,11 @@ constexpr double kOpen = std::numeric_limits<double>::infinity();
 /// (bottom) farther back could rise (sink) past it; or it could not reach s.
 double bound_from(const RayFan& fan, std::span<const double> ranges, std::size_t beside, double s, double z0,
                   double range, double tolerance, int up) {
-  const double e = fan.rays()[beside].elevation;
-  if (up * e > 0.0) return up * kOpen;
-  const double reach = (std::isfinite(ranges[beside]) ? ranges[beside] + tolerance : range) * std::cos(e);
+  const RayFan::Ray& ray = fan.rays()[beside];
+  if (up * ray.elevation > 0.0) return up * kOpen;
+  const double reach = (std::isfinite(ranges[beside]) ? ranges[beside] + tolerance : range) * ray.cos_el;
   if (s > reach) return up * kOpen;
-  return z0 + s * std::tan(e);
+  return z0 + s * ray.tan_el;
 }
 
 }  // namespace

@@ -18,6 +18,7 @@ class RayFan {
     double azimuth, elevation;              ///< rad, relative to the heading (CCW) and above the horizontal
     double cos_az, sin_az, cos_el, sin_el;  ///< computed once: a scan only rotates by the heading
     int ring, column;
+    double tan_el;                          ///< computed once, for perception's vertical bounds
   };
 
   explicit RayFan(const SensorConfig& config);
