@@ -122,8 +122,9 @@ BackupChoice SafetyFilter::choose_backup(const Surroundings& around, const Vec3&
   // only the climb rate held when altitude cannot matter.
   const VerticalBackup toward = away == VerticalBackup::climb ? VerticalBackup::descend : VerticalBackup::climb;
   const std::array<VerticalBackup, 3> verticals = {VerticalBackup::level, away, toward};
-  const std::span<const VerticalBackup> tried =
-      away == VerticalBackup::keep ? std::span<const VerticalBackup>(&away, 1) : std::span<const VerticalBackup>(verticals);
+  const std::span<const VerticalBackup> tried = away == VerticalBackup::keep
+                                                   ? std::span<const VerticalBackup>(&away, 1)
+                                                   : std::span<const VerticalBackup>(verticals);
   const Rollout from = start(around, first);  // every backup starts where `first` leaves the UAV
   BackupChoice best{{}, -std::numeric_limits<double>::infinity(), false};
   const auto consider = [&](Backup b) {

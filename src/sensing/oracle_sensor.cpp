@@ -23,13 +23,13 @@ void oracle_estimates(std::span<const ObstacleSpec> obstacles, double t, const V
     if (o.signed_distance(position, t) > range) continue;
     ObstacleEstimate e;
     e.track_id = static_cast<int>(k);
-    const VerticalExtent span = o.vertical_extent_about(o.center_at(t));
+    const Vec3 c = o.center_at(t);
+    const VerticalExtent span = o.vertical_extent_about(c);
     e.bottom = span.bottom;
     e.top = span.top;
-    // Above or below the obstacle: the cross-section nearest the UAV's altitude.
-    const bool level = position.z() >= e.bottom && position.z() <= e.top;
+    const bool level = position.z() >= e.bottom && position.z() <= e.top;  // the UAV is within its span
     if (o.shape == ShapeType::mesh) {
-      const Vec3 c = o.center_at(t);
+      // Above or below it: the cross-section nearest the UAV's altitude.
       Vec3 cut = position - c;
       cut.z() = std::clamp(cut.z(), e.bottom - c.z() + kCutInset, e.top - c.z() - kCutInset);
       Vec2 nearest;
@@ -42,7 +42,7 @@ void oracle_estimates(std::span<const ObstacleSpec> obstacles, double t, const V
       // Above or below: the widest cross-section, so the prism holds the obstacle.
       const double r = level ? o.cross_section_radius(position.z(), t) : o.footprint_radius();
       if (r <= 0.0) continue;
-      e.center = horizontal(o.center_at(t));
+      e.center = horizontal(c);
       e.radius = r;
     }
     e.velocity = horizontal(o.velocity_at(t));

@@ -117,7 +117,7 @@ struct StarlingParams final : ControllerParams {
   EvasionFrame evasion_frame = EvasionFrame::obstacle;
   bool evader_excludes_alignment = true;      ///< A12
   bool evasion_priority = false;              ///< safe profile: an evader keeps only the repulsion of the position term
-  bool vertical_extent = false;               ///< safe profile: estimates are prisms; one clear of the UAV's altitude is not evaded
+  bool vertical_extent = false;               ///< safe profile: one estimate clear of the UAV's altitude is not evaded
   ZoneReference zone_reference = ZoneReference::surface;
   Interaction interaction = Interaction::metric;  ///< topological in the safe profile
   int topological_neighbours = 7;                 ///< k of the topological interaction
