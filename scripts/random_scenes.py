@@ -36,7 +36,8 @@ contacts, and the unsafe scenes with what they contain. `explain` reads recorded
 the scenes (`starling run scene_NNN.yaml --out DIR/scene_NNN`) and classifies each UAV's
 first contact with an obstacle: its shape, whether it moves, the part touched (side, top or
 bottom) and the UAV's recorded mode; contacts are looked for at the recorded samples
-(`record_every`). Python 3 standard library only.
+(`record_every`), a building's against its OBJ triangles, the ground's not at all. Python 3
+standard library only.
 """
 
 import argparse
@@ -58,6 +59,68 @@ def obj_bounds(path):
     """(min, max) corners of an OBJ file's vertices."""
     vs = [tuple(float(x) for x in line.split()[1:4]) for line in open(path) if line.startswith("v ")]
     return tuple(min(v[k] for v in vs) for k in range(3)), tuple(max(v[k] for v in vs) for k in range(3))
+
+
+def obj_triangles(path):
+    """The triangles of an OBJ file (each polygon a fan), as vertex triples."""
+    vs, tris = [], []
+    for line in open(path):
+        w = line.split()
+        if w and w[0] == "v":
+            vs.append(tuple(float(x) for x in w[1:4]))
+        elif w and w[0] == "f":
+            idx = [int(x.split("/")[0]) for x in w[1:]]
+            idx = [i - 1 if i > 0 else len(vs) + i for i in idx]
+            tris += [(vs[idx[0]], vs[idx[k]], vs[idx[k + 1]]) for k in range(1, len(idx) - 1)]
+    return tris
+
+
+def closest_on_triangle(p, a, b, c):
+    """The point of triangle abc nearest p (Ericson, Real-Time Collision Detection, 5.1.5)."""
+    sub3 = lambda u, v: (u[0] - v[0], u[1] - v[1], u[2] - v[2])
+    dot = lambda u, v: u[0] * v[0] + u[1] * v[1] + u[2] * v[2]
+    at = lambda o, u, k: (o[0] + k * u[0], o[1] + k * u[1], o[2] + k * u[2])
+    ab, ac, ap = sub3(b, a), sub3(c, a), sub3(p, a)
+    d1, d2 = dot(ab, ap), dot(ac, ap)
+    if d1 <= 0 and d2 <= 0:
+        return a
+    bp = sub3(p, b)
+    d3, d4 = dot(ab, bp), dot(ac, bp)
+    if d3 >= 0 and d4 <= d3:
+        return b
+    vc = d1 * d4 - d3 * d2
+    if vc <= 0 and d1 >= 0 and d3 <= 0:
+        return at(a, ab, d1 / (d1 - d3))
+    cp = sub3(p, c)
+    d5, d6 = dot(ab, cp), dot(ac, cp)
+    if d6 >= 0 and d5 <= d6:
+        return c
+    vb = d5 * d2 - d1 * d6
+    if vb <= 0 and d2 >= 0 and d6 <= 0:
+        return at(a, ac, d2 / (d2 - d6))
+    va = d3 * d6 - d5 * d4
+    if va <= 0 and d4 - d3 >= 0 and d5 - d6 >= 0:
+        return at(b, sub3(c, b), (d4 - d3) / ((d4 - d3) + (d5 - d6)))
+    denom = 1.0 / (va + vb + vc)
+    v, w = vb * denom, vc * denom
+    return tuple(a[k] + ab[k] * v + ac[k] * w for k in range(3))
+
+
+def mesh_contact(o, p, t):
+    """(distance, p less the nearest point) from p to a building's triangles, in metres. Unsigned:
+    a UAV wholly inside a building touches no triangle, as in Bullet (docs/MODEL.md)."""
+    c = centre_at(o, t)
+    yaw, sc = o.get("yaw", 0.0), o.get("scale", 1.0)
+    dx, dy, dz = p[0] - c[0], p[1] - c[1], p[2] - c[2]
+    local = ((math.cos(yaw) * dx + math.sin(yaw) * dy) / sc, (-math.sin(yaw) * dx + math.cos(yaw) * dy) / sc, dz / sc)
+    best = None
+    for tri in o["_triangles"]:
+        q = closest_on_triangle(local, *tri)
+        off = tuple(sc * (local[k] - q[k]) for k in range(3))  # a turn about the vertical keeps heights and lengths
+        d = math.sqrt(sum(x * x for x in off))
+        if best is None or d < best[0]:
+            best = (d, off)
+    return best
 
 
 def leader_path(rng):
@@ -354,12 +417,17 @@ def scene_obstacles(path):
             o = json.loads(re.sub(r"([{,]\s*)(\w+):", r'\1"\2":', line.strip()[2:]))
             if o["shape"] == "mesh":
                 o["_bounds"] = obj_bounds(path.parent / o["file"])
+                o["_triangles"] = obj_triangles(path.parent / o["file"])
             obstacles.append(o)
     return obstacles
 
 
 def where_touched(o, p, t):
     """Which part of the obstacle a UAV at p touches: side, above (its top) or below (its bottom)."""
+    if o["shape"] == "mesh":  # from the nearest point of its triangles, as for a sphere
+        off = mesh_contact(o, p, t)[1]
+        rise = math.atan2(off[2], math.hypot(off[0], off[1]))
+        return "above" if rise > math.pi / 4 else "below" if rise < -math.pi / 4 else "side"
     c = centre_at(o, t)
     if o["shape"] == "sphere":
         rise = math.atan2(p[2] - c[2], math.hypot(p[0] - c[0], p[1] - c[1]))
@@ -368,8 +436,6 @@ def where_touched(o, p, t):
         lo, hi = o["z"]
     elif o["shape"] == "box":
         lo, hi = c[2] - 0.5 * o["size"][2], c[2] + 0.5 * o["size"][2]
-    else:
-        lo, hi = c[2] + o["scale"] * o["_bounds"][0][2], c[2] + o["scale"] * o["_bounds"][1][2]
     return "above" if p[2] > hi else "below" if p[2] < lo else "side"
 
 
@@ -385,7 +451,11 @@ def explain(args):
                 continue
             t, p = float(r["t"]), (float(r["x"]), float(r["y"]), float(r["h"]))
             for o in obstacles:
-                if surface_distance(o, p, t) < args.body_radius:
+                # A building's bounding box holds it: only near the box are its triangles looked at.
+                near = surface_distance(o, p, t) < args.body_radius
+                if near and o["shape"] == "mesh":
+                    near = mesh_contact(o, p, t)[0] < args.body_radius
+                if near:
                     first[uav] = (o["shape"], "moving" if "motion" in o else "static", where_touched(o, p, t), r["mode"])
                     break
         for key in first.values():

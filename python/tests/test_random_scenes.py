@@ -3,7 +3,9 @@ every scene it draws is one the simulator accepts and flies, the same seed draws
 scenes, and `report` summarises a sweep over them."""
 
 import csv
+import importlib.util
 import json
+import math
 import subprocess
 import sys
 
@@ -68,3 +70,21 @@ def test_explain_finds_every_uav_that_touched_an_obstacle(tmp_path):
                           check=True, capture_output=True, text=True)
     assert f"scene_000 {touched}" in done.stdout
     assert f"| box | static | side | collective | {touched} |" in done.stdout
+
+
+def test_explain_measures_a_building_by_its_triangles():
+    spec = importlib.util.spec_from_file_location("random_scenes", SCRIPT)
+    scenes = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(scenes)
+    obj = SOURCE / "assets" / "buildings" / "lshape.obj"  # x in [-14, 14], y in [-12, 12], 40 m, the corner x > -4, y < 2 cut out
+    building = {"shape": "mesh", "position": [0, 0, 0], "yaw": 0.0, "scale": 1.0,
+                "_bounds": scenes.obj_bounds(obj), "_triangles": scenes.obj_triangles(obj)}
+    in_the_notch = (5.0, -5.0, 10.0)
+    assert scenes.surface_distance(building, in_the_notch, 0.0) < 0, "inside the bounding box"
+    distance, _ = scenes.mesh_contact(building, in_the_notch, 0.0)
+    assert abs(distance - 7.0) < 1e-9  # to the face y = 2
+    assert scenes.where_touched(building, (0.0, 5.0, 40.3), 0.0) == "above"
+    assert scenes.where_touched(building, (5.0, 1.7, 10.0), 0.0) == "side"
+    # Turned a quarter and doubled, the same point of the building is as far, times two.
+    turned = dict(building, yaw=math.pi / 2, scale=2.0)
+    assert abs(scenes.mesh_contact(turned, (10.0, 10.0, 20.0), 0.0)[0] - 14.0) < 1e-9

@@ -27,8 +27,7 @@ void OlfatiSaberParams::visit(ParamVisitor& v) {
 }
 
 std::unique_ptr<Controller> OlfatiSaberParams::make(const ControllerContext& context) const {
-  return with_safety_filter(std::make_unique<OlfatiSaberController>(*this), safety_filter, context.vehicle,
-                            context.dt);
+  return with_safety_filter(std::make_unique<OlfatiSaberController>(*this), safety_filter, context);
 }
 
 Decision OlfatiSaberController::decide(const DecisionInput& in, ControllerMemory&) const {  // stateless

@@ -32,10 +32,10 @@ double prism_distance(const ObstacleEstimate& o, const Vec3& q, double t) {
   return across > 0.0 && up > 0.0 ? std::hypot(across, up) : std::max(across, up);
 }
 
-/// Clearance of position q at time t to every estimate in reach: the
-/// smallest prism distance less `inflate` (body + margin).
+/// Clearance of position q at time t to every estimate in reach and the
+/// ground: the smallest distance less `inflate` (body + margin).
 double clearance(const Surroundings& around, const Vec3& q, double t, double inflate) {
-  double c = std::numeric_limits<double>::infinity();
+  double c = q.z() - around.ground - inflate;
   if (around.overflow) {
     for (const ObstacleEstimate& o : around.all) c = std::min(c, prism_distance(o, q, t) - inflate);
   } else {
@@ -50,13 +50,15 @@ UavState own_state(const DecisionInput& in) { return {in.self.q, in.self.psi, in
 
 }  // namespace
 
-SafetyFilter::SafetyFilter(const SafetyFilterParams& params, const VehicleParams& vehicle, double dt)
+SafetyFilter::SafetyFilter(const SafetyFilterParams& params, const VehicleParams& vehicle, double dt,
+                           std::optional<double> ground)
     : p_(params),
       vehicle_(vehicle),
       dt_(dt),
       rollout_dt_(dt * std::max(1.0, std::round(kRolloutStep / dt))),
       inflate_(vehicle.body_radius + params.margin),
-      climb_reach_(std::max(vehicle.climb_max, -vehicle.glide_min)) {}
+      climb_reach_(std::max(vehicle.climb_max, -vehicle.glide_min)),
+      ground_(ground) {}
 
 Vec3 SafetyFilter::backup_command(const UavState& s, double heading, const Backup& backup, double dt) const {
   const Vec2 ahead(std::cos(s.psi), std::sin(s.psi));
@@ -172,7 +174,13 @@ Vec3 SafetyFilter::filter(const DecisionInput& in, const Vec3& u, FilterVerdict*
                                                                           : -std::numeric_limits<double>::infinity();
     away = in.self.q.z() < middle ? VerticalBackup::descend : VerticalBackup::climb;
   }
-  v.in_reach = around.count > 0;
+  // The ground is a top below every UAV: in reach, it is the nearest bounded surface when
+  // nothing bounded is nearer.
+  if (ground_ && in.self.q.z() - *ground_ - inflate_ <= climb_reach_ * (p_.horizon + rollout_dt_)) {
+    around.ground = *ground_;
+    if (in.self.q.z() - *ground_ < nearest) away = VerticalBackup::climb;
+  }
+  v.in_reach = around.count > 0 || std::isfinite(around.ground);
   v.vertical = away != VerticalBackup::keep;
   Vec3 flown = u;
   if (v.in_reach) {
@@ -217,9 +225,10 @@ class SafetyFilteredController final : public Controller {
 }  // namespace
 
 std::unique_ptr<Controller> with_safety_filter(std::unique_ptr<Controller> inner, const SafetyFilterParams& params,
-                                               const VehicleParams& vehicle, double dt) {
+                                               const ControllerContext& context) {
   if (!params.enabled) return inner;
-  return std::make_unique<SafetyFilteredController>(std::move(inner), SafetyFilter(params, vehicle, dt));
+  return std::make_unique<SafetyFilteredController>(
+      std::move(inner), SafetyFilter(params, context.vehicle, context.dt, context.ground_height));
 }
 
 }  // namespace starling

@@ -127,8 +127,7 @@ void StarlingParams::visit(ParamVisitor& v) {
 }
 
 std::unique_ptr<Controller> StarlingParams::make(const ControllerContext& context) const {
-  return with_safety_filter(std::make_unique<StarlingController>(*this, context), safety_filter, context.vehicle,
-                            context.dt);
+  return with_safety_filter(std::make_unique<StarlingController>(*this, context), safety_filter, context);
 }
 
 }  // namespace starling

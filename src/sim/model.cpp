@@ -13,6 +13,7 @@ std::unique_ptr<Controller> make_controller(const Scenario& s) {
   context.dt = s.dt;
   context.vehicle = s.vehicle;
   context.sensor_range = s.sensor.range;
+  context.ground_height = s.ground_height;
   return s.controller.params->make(context);
 }
 

@@ -4,6 +4,7 @@
 // that reading, validation and the resolved scenario.yaml share one source.
 
 #include <memory>
+#include <optional>
 #include <span>
 #include <string>
 #include <string_view>
@@ -21,6 +22,9 @@ struct ControllerContext {
   double dt = 0.025;               ///< s
   VehicleParams vehicle;
   double sensor_range = 15.0;      ///< m, ray length: the range at which obstacles can be perceived
+  /// m, the ground plane's height, which every UAV knows (a map and an
+  /// altimeter; docs/MODEL.md, Sensing); none when there is no ground.
+  std::optional<double> ground_height;
 };
 
 class ControllerParams {

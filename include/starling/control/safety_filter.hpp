@@ -10,11 +10,13 @@
 
 #include <array>
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <span>
 
 #include "starling/config/param_visitor.hpp"
 #include "starling/control/controller.hpp"
+#include "starling/control/controller_params.hpp"
 #include "starling/vehicle/fixed_wing.hpp"
 
 namespace starling {
@@ -85,11 +87,14 @@ struct Surroundings {
   std::size_t count = 0;
   std::span<const ObstacleEstimate> all;  ///< checked instead when more than kCapacity are in reach
   bool overflow = false;
+  double ground = -std::numeric_limits<double>::infinity();  ///< m, the ground's height when it is in reach
 };
 
 class SafetyFilter {
  public:
-  SafetyFilter(const SafetyFilterParams& params, const VehicleParams& vehicle, double dt);
+  /// `ground`: the ground plane's height, kept clear of like an obstacle's top.
+  SafetyFilter(const SafetyFilterParams& params, const VehicleParams& vehicle, double dt,
+               std::optional<double> ground = std::nullopt);
   /// The command to fly instead of `u`.
   Vec3 filter(const DecisionInput& in, const Vec3& u, FilterVerdict* verdict = nullptr) const;
 
@@ -122,10 +127,11 @@ class SafetyFilter {
   double rollout_dt_;  ///< s, the backup's steps: whole model steps, about kRolloutStep
   double inflate_;     ///< m, body radius + margin: what a clearance leaves out
   double climb_reach_; ///< m/s, the fastest the UAV can change altitude either way
+  std::optional<double> ground_;  ///< m
 };
 
 /// `inner` itself when the filter is disabled, else `inner` with its commands filtered.
 std::unique_ptr<Controller> with_safety_filter(std::unique_ptr<Controller> inner, const SafetyFilterParams& params,
-                                               const VehicleParams& vehicle, double dt);
+                                               const ControllerContext& context);
 
 }  // namespace starling

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <limits>
+#include <optional>
 #include <vector>
 
 #include "starling/control/olfati_saber.hpp"
@@ -72,9 +73,10 @@ struct Flight {
 };
 
 /// Flies `seconds` from `s` seeking `goal`, the obstacles moving on, with or without the filter.
-Flight fly(UavState s, std::vector<ObstacleEstimate> obstacles, const Vec3& goal, double seconds, bool filtered) {
+Flight fly(UavState s, std::vector<ObstacleEstimate> obstacles, const Vec3& goal, double seconds, bool filtered,
+           std::optional<double> ground = std::nullopt) {
   const VehicleParams vehicle;
-  const SafetyFilter filter(enabled(), vehicle, kDt);
+  const SafetyFilter filter(enabled(), vehicle, kDt, ground);
   Flight f;
   for (double t = 0.0; t < seconds; t += kDt) {
     Vec3 u = seek(s, goal, vehicle);
@@ -87,6 +89,7 @@ Flight fly(UavState s, std::vector<ObstacleEstimate> obstacles, const Vec3& goal
     for (ObstacleEstimate& o : obstacles) o.center += kDt * o.velocity;
     for (const ObstacleEstimate& o : obstacles)
       f.closest = std::min(f.closest, distance_to(o, s.position) - vehicle.body_radius);
+    if (ground) f.closest = std::min(f.closest, s.position.z() - *ground - vehicle.body_radius);
   }
   return f;
 }
@@ -190,6 +193,19 @@ TEST(SafetyFilter, AUavDescendingOverABoxStaysOffItsTop) {
   ASSERT_LT(unfiltered.closest, 0.0);
   const Flight filtered = fly(start, box, {100, 0, -10}, 4.0, true);
   EXPECT_GT(filtered.closest, 0.0);
+}
+
+TEST(SafetyFilter, AUavSinkingTowardTheGroundLevelsOffAboveIt) {
+  // 6 m above the ground, seeking an altitude below it, nothing else around.
+  UavState start = heading_east(12);
+  start.position.z() = 6.0;
+  const Flight unfiltered = fly(start, {}, {100, 0, -10}, 4.0, false, 0.0);
+  ASSERT_LT(unfiltered.closest, 0.0);
+  const Flight filtered = fly(start, {}, {100, 0, -10}, 4.0, true, 0.0);
+  EXPECT_GT(filtered.closest, 0.0);
+  EXPECT_GT(filtered.overridden, 0);
+  // Without a ground the same flight passes untouched.
+  EXPECT_EQ(fly(start, {}, {100, 0, -10}, 4.0, true).overridden, 0);
 }
 
 TEST(SafetyFilter, AnObstacleFarBelowIsOutOfReach) {
