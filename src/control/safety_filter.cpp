@@ -18,15 +18,28 @@ void SafetyFilterParams::visit(ParamVisitor& v) {
   v.number("safety_filter_horizon", horizon, Bound::positive(), "s, how far ahead a backup manoeuvre is simulated");
   v.number("safety_filter_accel", accel, Bound::non_negative(),
            "m/s^2, speed change of a backup manoeuvre, toward v_min (slow) or v_max (fast)");
+  v.choice("safety_filter_motion", motion, kFilterMotionNames,
+           "where an estimate is expected over the horizon: moved on by its estimated velocity, or (swept) anywhere "
+           "between standing still and there");
+  v.flag("safety_filter_within_fan", within_fan,
+         "near an obstacle bounded vertically, climb and descend no more steeply than the sensor's top and bottom "
+         "rings look");
 }
 
 namespace {
 
 /// m, from position q to the prism of estimate o moved on by its velocity
 /// for `t` seconds (its circle between its bottom and top; the horizontal
-/// distance where those are open).
-double prism_distance(const ObstacleEstimate& o, const Vec3& q, double t) {
-  const Vec2 centre = o.center + t * o.velocity;
+/// distance where those are open); `swept`: to the nearest of the prisms
+/// moved on for any time in [0, t].
+double prism_distance(const ObstacleEstimate& o, const Vec3& q, double t, bool swept) {
+  const Vec2 travel = t * o.velocity;
+  Vec2 centre = o.center + travel;
+  if (swept) {
+    const double length2 = travel.squaredNorm();
+    const double along = length2 > 0.0 ? std::clamp((q.head<2>() - o.center).dot(travel) / length2, 0.0, 1.0) : 0.0;
+    centre = o.center + along * travel;
+  }
   const double across = (q.head<2>() - centre).norm() - o.radius;
   const double up = o.vertical_gap(q.z());
   return across > 0.0 && up > 0.0 ? std::hypot(across, up) : std::max(across, up);
@@ -37,9 +50,10 @@ double prism_distance(const ObstacleEstimate& o, const Vec3& q, double t) {
 double clearance(const Surroundings& around, const Vec3& q, double t, double inflate) {
   double c = q.z() - around.ground - inflate;
   if (around.overflow) {
-    for (const ObstacleEstimate& o : around.all) c = std::min(c, prism_distance(o, q, t) - inflate);
+    for (const ObstacleEstimate& o : around.all) c = std::min(c, prism_distance(o, q, t, around.swept) - inflate);
   } else {
-    for (std::size_t k = 0; k < around.count; ++k) c = std::min(c, prism_distance(*around.near[k], q, t) - inflate);
+    for (std::size_t k = 0; k < around.count; ++k)
+      c = std::min(c, prism_distance(*around.near[k], q, t, around.swept) - inflate);
   }
   return c;
 }
@@ -51,14 +65,27 @@ UavState own_state(const DecisionInput& in) { return {in.self.q, in.self.psi, in
 }  // namespace
 
 SafetyFilter::SafetyFilter(const SafetyFilterParams& params, const VehicleParams& vehicle, double dt,
-                           std::optional<double> ground)
+                           std::optional<double> ground, double sensor_elevation)
     : p_(params),
       vehicle_(vehicle),
       dt_(dt),
       rollout_dt_(dt * std::max(1.0, std::round(kRolloutStep / dt))),
       inflate_(vehicle.body_radius + params.margin),
       climb_reach_(std::max(vehicle.climb_max, -vehicle.glide_min)),
+      // A single ring looks only level, a sensor that sees all round bounds nothing:
+      // no limit either way (with one ring nothing above or below is ever seen).
+      fan_slope_(params.within_fan && sensor_elevation > 0.0 && sensor_elevation < 0.5 * kPi
+                     ? std::tan(sensor_elevation)
+                     : std::numeric_limits<double>::infinity()),
       ground_(ground) {}
+
+Vec3 SafetyFilter::within_fan(const DecisionInput& in, Vec3 u) const {
+  if (!std::isfinite(fan_slope_)) return u;
+  // u_z is the climb rate's rate: the climb rate after one step is hdot + u_z dt.
+  const double steepest = fan_slope_ * in.self.p.head<2>().norm();
+  u.z() = std::clamp(u.z(), (-steepest - in.self.hdot) / dt_, (steepest - in.self.hdot) / dt_);
+  return u;
+}
 
 Vec3 SafetyFilter::backup_command(const UavState& s, double heading, const Backup& backup, double dt) const {
   const Vec2 ahead(std::cos(s.psi), std::sin(s.psi));
@@ -148,7 +175,7 @@ BackupChoice SafetyFilter::choose_backup(const Surroundings& around, const Vec3&
   return best;
 }
 
-Vec3 SafetyFilter::filter(const DecisionInput& in, const Vec3& u, FilterVerdict* verdict) const {
+Vec3 SafetyFilter::filter(const DecisionInput& in, const Vec3& commanded, FilterVerdict* verdict) const {
   FilterVerdict v;
   // Nothing within what the UAV and the obstacles can close in one horizon:
   // keep u. Among what is within it, the nearest estimate bounded vertically
@@ -156,7 +183,9 @@ Vec3 SafetyFilter::filter(const DecisionInput& in, const Vec3& u, FilterVerdict*
   Surroundings around;
   around.self = own_state(in);
   around.all = in.obstacles;
+  around.swept = p_.motion == FilterMotion::swept;
   VerticalBackup away = VerticalBackup::keep;
+  bool bounded_in_reach = false;
   double nearest = std::numeric_limits<double>::infinity();
   for (const ObstacleEstimate& o : in.obstacles) {
     if (!reachable(in, o)) continue;
@@ -165,6 +194,7 @@ Vec3 SafetyFilter::filter(const DecisionInput& in, const Vec3& u, FilterVerdict*
     else
       around.overflow = true;
     if (!bounded(o)) continue;
+    bounded_in_reach = true;
     const double gap = std::max((in.self.q.head<2>() - o.center).norm() - o.radius, o.vertical_gap(in.self.q.z()));
     if (gap >= nearest) continue;
     nearest = gap;
@@ -182,6 +212,10 @@ Vec3 SafetyFilter::filter(const DecisionInput& in, const Vec3& u, FilterVerdict*
   }
   v.in_reach = around.count > 0 || std::isfinite(around.ground);
   v.vertical = away != VerticalBackup::keep;
+  // Near an obstacle bounded vertically, where no ray looks no estimate can warn
+  // of the rest of it: the command is kept within the fan before it is checked;
+  // the backups stay free to use the vehicle's whole climb and glide.
+  const Vec3 u = bounded_in_reach ? within_fan(in, commanded) : commanded;
   Vec3 flown = u;
   if (v.in_reach) {
     // u is kept while it leaves a backup that is safe, or, inside the margin
@@ -228,7 +262,8 @@ std::unique_ptr<Controller> with_safety_filter(std::unique_ptr<Controller> inner
                                                const ControllerContext& context) {
   if (!params.enabled) return inner;
   return std::make_unique<SafetyFilteredController>(
-      std::move(inner), SafetyFilter(params, context.vehicle, context.dt, context.ground_height));
+      std::move(inner),
+      SafetyFilter(params, context.vehicle, context.dt, context.ground_height, context.sensor_elevation));
 }
 
 }  // namespace starling

@@ -76,4 +76,13 @@ CircleEstimate estimate_circle(std::span<const Vec2> points, const Vec2& viewpoi
   return from_extent(points, viewpoint, ray_spacing);
 }
 
+CircleEstimate enclosing_circle(std::span<const Vec2> points) {
+  Vec2 lo = points[0], hi = points[0];
+  for (const Vec2& p : points) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
+  const Vec2 centre = 0.5 * (lo + hi);
+  double radius = 0.0;
+  for (const Vec2& p : points) radius = std::max(radius, (p - centre).norm());
+  return {centre, radius, false};
+}
+
 }  // namespace starling

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "starling/sensing/vertical_extent.hpp"
 #include "starling/sensing/wall_chain.hpp"
@@ -9,6 +10,9 @@
 namespace starling {
 
 namespace {
+
+/// PerceptionScratch::sides: a cluster has hits on rays below, on or above level.
+constexpr std::uint8_t kBelow = 1, kLevel = 2, kAbove = 4;
 
 /// The reading's ranges, without its ground returns (copied into `out`) when
 /// there is ground: the UAV knows the ground's height (docs/MODEL.md,
@@ -35,10 +39,13 @@ std::span<const Vec2> points_of(const PerceptionScratch& s, int c) {
 void gather_best_rings(const RayFan& fan, int clusters, PerceptionScratch& s) {
   const std::size_t n = fan.size();
   s.best_tilt.assign(static_cast<std::size_t>(clusters), kPi);
+  s.sides.assign(static_cast<std::size_t>(clusters), 0);
   for (std::size_t r = 0; r < n; ++r)
     if (s.labels[r] >= 0) {
+      const double e = fan.rays()[r].elevation;
       double& best = s.best_tilt[static_cast<std::size_t>(s.labels[r])];
-      best = std::min(best, std::fabs(fan.rays()[r].elevation));
+      best = std::min(best, std::fabs(e));
+      s.sides[static_cast<std::size_t>(s.labels[r])] |= e < 0.0 ? kBelow : e > 0.0 ? kAbove : kLevel;
     }
   s.offsets.assign(static_cast<std::size_t>(clusters) + 1, 0);
   for (std::size_t r = 0; r < n; ++r)
@@ -90,9 +97,27 @@ void fit_and_merge(const RayFan& fan, int clusters, const Vec2& viewpoint, doubl
   }
 }
 
+/// Whether an unfitted cluster is a horizontal face seen from below or above:
+/// every hit on rays above level (`sides`), or every one below, three or
+/// more of them on the ring nearest level (`points`, tilted by `tilt` rad),
+/// and those all at one height, i.e. at one horizontal distance from the
+/// viewpoint. (A column's hits include the level ring's wherever a ring
+/// reaches it.)
+bool is_horizontal_face(std::span<const Vec2> points, const Vec2& viewpoint, std::uint8_t sides, double tilt,
+                        double tolerance) {
+  if ((sides != kAbove && sides != kBelow) || points.size() < 3) return false;
+  double nearest = std::numeric_limits<double>::infinity(), farthest = 0.0;
+  for (const Vec2& p : points) {
+    const double d = (p - viewpoint).norm();
+    nearest = std::min(nearest, d);
+    farthest = std::max(farthest, d);
+  }
+  return (farthest - nearest) * std::tan(tilt) <= tolerance;
+}
+
 /// What the tracker gets (s.measurements): the clusters that were not merged, a wall or a
-/// building (an unfitted, huge extent circle) as a chain of small circles, each with its
-/// cluster's vertical extent.
+/// building (an unfitted, huge extent circle) as a chain of small circles, a horizontal face
+/// as the circle enclosing its hits, each with its cluster's vertical extent.
 void collect_measurements(int clusters, const Vec2& viewpoint, double tolerance, PerceptionScratch& s) {
   s.measurements.clear();
   for (int c = 0; c < clusters; ++c) {
@@ -101,6 +126,16 @@ void collect_measurements(int clusters, const Vec2& viewpoint, double tolerance,
     const VerticalExtent& extent = s.extents[static_cast<std::size_t>(c)];
     m.bottom = extent.bottom;
     m.top = extent.top;
+    // An extent circle stands for a vertical surface seen edge-on; for the ring of
+    // hits an underside leaves around a UAV beneath it, it is kilometres wide
+    // with its near side metres away, beside the UAV instead of over it.
+    if (!m.circle.fitted &&
+        is_horizontal_face(points_of(s, c), viewpoint, s.sides[static_cast<std::size_t>(c)],
+                           s.best_tilt[static_cast<std::size_t>(c)], tolerance)) {
+      m.circle = enclosing_circle(points_of(s, c));
+      s.measurements.push_back(m);
+      continue;
+    }
     const std::size_t first = s.measurements.size();
     if (may_be_wall(m.circle)) {
       sort_by_bearing(points_of(s, c), viewpoint, s.merged_points);

@@ -13,6 +13,8 @@ std::unique_ptr<Controller> make_controller(const Scenario& s) {
   context.dt = s.dt;
   context.vehicle = s.vehicle;
   context.sensor_range = s.sensor.range;
+  if (s.sensor.type == SensorType::raycast)
+    context.sensor_elevation = s.sensor.elevation_rays > 1 ? 0.5 * s.sensor.elevation_spread_deg * kPi / 180.0 : 0.0;
   context.ground_height = s.ground_height;
   return s.controller.params->make(context);
 }

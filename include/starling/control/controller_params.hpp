@@ -10,6 +10,7 @@
 #include <string_view>
 #include <vector>
 
+#include "starling/common/math.hpp"
 #include "starling/config/param_visitor.hpp"
 #include "starling/control/controller.hpp"
 #include "starling/vehicle/vehicle_params.hpp"
@@ -22,6 +23,10 @@ struct ControllerContext {
   double dt = 0.025;               ///< s
   VehicleParams vehicle;
   double sensor_range = 15.0;      ///< m, ray length: the range at which obstacles can be perceived
+  /// rad, the steepest any ray looks above (and below) level: half the fan's
+  /// elevation spread, 0 with a single ring, pi/2 for the oracle, which sees
+  /// all round.
+  double sensor_elevation = kPi / 2.0;
   /// m, the ground plane's height, which every UAV knows (a map and an
   /// altimeter; docs/MODEL.md, Sensing); none when there is no ground.
   std::optional<double> ground_height;

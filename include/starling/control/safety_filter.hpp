@@ -13,6 +13,7 @@
 #include <limits>
 #include <memory>
 #include <span>
+#include <string_view>
 
 #include "starling/config/param_visitor.hpp"
 #include "starling/control/controller.hpp"
@@ -21,13 +22,27 @@
 
 namespace starling {
 
+/// Where the filter expects an estimate over the horizon: moved on by its
+/// estimated velocity, or (`swept`) anywhere between standing still and
+/// there. A track's velocity comes from a few fitted centres, and a fit of a
+/// corner or a short arc can jump by metres between readings (a static wall
+/// box once read 50 m/s, away from a UAV that then flew into it).
+enum class FilterMotion : std::uint8_t { estimated, swept };
+inline constexpr std::array<std::string_view, 2> kFilterMotionNames = {"estimated", "swept"};
+
 struct SafetyFilterParams {
   bool enabled = false;   ///< off in the paper presets, on in the starling `safe` profile
   double margin = 1.0;    ///< m, kept between the body and an estimated obstacle surface
   double horizon = 2.0;   ///< s, how far ahead a backup manoeuvre is simulated
   double accel = 50.0;    ///< m/s^2, speed change of a backup toward v_min (slow) or v_max (fast); n_max g of the paper's vehicle
+  FilterMotion motion = FilterMotion::swept;
+  /// Near an estimate bounded vertically, climb and descend no more steeply
+  /// than the sensor's top and bottom rings look, so the UAV flies only where
+  /// its rays can see the rest of it.
+  bool within_fan = true;
 
-  /// Keys `safety_filter`, `safety_filter_margin`, `safety_filter_horizon`, `safety_filter_accel`.
+  /// Keys `safety_filter`, `safety_filter_margin`, `safety_filter_horizon`, `safety_filter_accel`,
+  /// `safety_filter_motion`, `safety_filter_within_fan`.
   void visit(ParamVisitor& v);
 };
 
@@ -87,16 +102,18 @@ struct Surroundings {
   std::size_t count = 0;
   std::span<const ObstacleEstimate> all;  ///< checked instead when more than kCapacity are in reach
   bool overflow = false;
+  bool swept = false;  ///< FilterMotion::swept
   double ground = -std::numeric_limits<double>::infinity();  ///< m, the ground's height when it is in reach
 };
 
 class SafetyFilter {
  public:
-  /// `ground`: the ground plane's height, kept clear of like an obstacle's top.
+  /// `ground`: the ground plane's height, kept clear of like an obstacle's top;
+  /// `sensor_elevation` (rad): ControllerContext's, the steepest a ray looks.
   SafetyFilter(const SafetyFilterParams& params, const VehicleParams& vehicle, double dt,
-               std::optional<double> ground = std::nullopt);
-  /// The command to fly instead of `u`.
-  Vec3 filter(const DecisionInput& in, const Vec3& u, FilterVerdict* verdict = nullptr) const;
+               std::optional<double> ground = std::nullopt, double sensor_elevation = kPi / 2.0);
+  /// The command to fly instead of `commanded`.
+  Vec3 filter(const DecisionInput& in, const Vec3& commanded, FilterVerdict* verdict = nullptr) const;
 
  private:
   /// The first backup, in the order of preference for a command `u`, whose
@@ -117,6 +134,9 @@ class SafetyFilter {
   /// The command that flies `backup` toward `heading` for one step of `dt`
   /// (its vertical part 0 for VerticalBackup::keep).
   Vec3 backup_command(const UavState& s, double heading, const Backup& backup, double dt) const;
+  /// `u` with its vertical part limited so that, after one step, the flight
+  /// path is no steeper than the sensor's rings look (`within_fan`).
+  Vec3 within_fan(const DecisionInput& in, Vec3 u) const;
   /// Whether UAV and estimate could come within the margin of each other
   /// before the last rollout step (the filter's reach).
   bool reachable(const DecisionInput& in, const ObstacleEstimate& o) const;
@@ -127,6 +147,7 @@ class SafetyFilter {
   double rollout_dt_;  ///< s, the backup's steps: whole model steps, about kRolloutStep
   double inflate_;     ///< m, body radius + margin: what a clearance leaves out
   double climb_reach_; ///< m/s, the fastest the UAV can change altitude either way
+  double fan_slope_;   ///< tan of the steepest ray; infinite when nothing bounds the path (no ring off level, or the oracle)
   std::optional<double> ground_;  ///< m
 };
 

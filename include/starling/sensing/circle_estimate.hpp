@@ -24,4 +24,8 @@ struct CircleEstimate {
 CircleEstimate estimate_circle(std::span<const Vec2> points, const Vec2& viewpoint, double ray_spacing,
                                double fit_tolerance);
 
+/// A circle that holds every point (unfitted): centred on their bounding box,
+/// through the farthest of them.
+CircleEstimate enclosing_circle(std::span<const Vec2> points);
+
 }  // namespace starling

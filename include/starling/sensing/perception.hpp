@@ -21,6 +21,7 @@ struct PerceptionScratch {
   std::vector<int> labels;
   std::vector<ClusterMeasurement> clusters;
   std::vector<double> best_tilt;
+  std::vector<std::uint8_t> sides;  ///< per cluster, where its hits' rays point: kBelow | kLevel | kAbove
   std::vector<std::size_t> offsets, fill;  ///< cluster c's points: [offsets[c], offsets[c + 1])
   std::vector<Vec2> cluster_points;
   std::vector<int> merged_into;
@@ -36,6 +37,7 @@ struct PerceptionScratch {
     labels.reserve(rays);
     clusters.reserve(rays);
     best_tilt.reserve(rays);
+    sides.reserve(rays);
     offsets.reserve(rays + 1);
     fill.reserve(rays);
     cluster_points.reserve(rays);

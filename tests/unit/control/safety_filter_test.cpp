@@ -145,6 +145,35 @@ TEST(SafetyFilter, AMovingObstacleComingHeadOnIsAvoided) {
   EXPECT_GT(filtered.closest, 0.0);
 }
 
+/// Closest approach (m, body to surface) of a UAV seeking `goal` past a static
+/// cylinder whose estimate reads `read_velocity`, the filter set to `motion`.
+double past_a_misread_cylinder(FilterMotion motion, const Vec2& read_velocity) {
+  const VehicleParams vehicle;
+  SafetyFilterParams params = enabled();
+  params.motion = motion;
+  const SafetyFilter filter(params, vehicle, kDt);
+  const ObstacleEstimate truth = circle({17, 0.3}, 5);
+  ObstacleEstimate read = circle(truth.center, truth.radius, read_velocity);
+  UavState s = heading_east(15);
+  double closest = std::numeric_limits<double>::infinity();
+  for (double t = 0.0; t < 4.0; t += kDt) {
+    const Vec3 u = filter.filter(input(s, std::span<const ObstacleEstimate>(&read, 1)), seek(s, {60, 0, 0}, vehicle));
+    s = integrate(s, solve_instruction(s, u, vehicle), vehicle, kDt);
+    closest = std::min(closest, distance_to(truth, s.position) - vehicle.body_radius);
+  }
+  return closest;
+}
+
+TEST(SafetyFilter, AStaticObstacleMisreadAsFleeingIsStillAvoided) {
+  // A track's velocity from jumping fits once read 50 m/s on a static box,
+  // away from the UAV: re-read each step where the sensor sees it, standing.
+  ASSERT_LT(past_a_misread_cylinder(FilterMotion::estimated, {50, 0}), 0.0)
+      << "trusting the velocity must fail for this test to mean something";
+  EXPECT_GT(past_a_misread_cylinder(FilterMotion::swept, {50, 0}), 0.0);
+  // Read right, it is avoided either way.
+  EXPECT_GT(past_a_misread_cylinder(FilterMotion::estimated, {0, 0}), 0.0);
+}
+
 TEST(SafetyFilter, AUavInsideTheMarginMayLeaveButNotGoDeeper) {
   const VehicleParams vehicle;
   const SafetyFilter filter(enabled(), vehicle, kDt);
@@ -216,6 +245,37 @@ TEST(SafetyFilter, AnObstacleFarBelowIsOutOfReach) {
   const Vec3 u(0, 0, -3);
   EXPECT_EQ(filter.filter(input(heading_east(12), below), u, &verdict), u);
   EXPECT_FALSE(verdict.in_reach);
+}
+
+/// The climb rate reached after two seconds of commanding a 5 m/s climb at 5 m/s
+/// airspeed, the sensor's rings looking up to `elevation` rad, with `near` in view.
+double climb_after_two_seconds(double elevation, bool within_fan, std::vector<ObstacleEstimate> near) {
+  const VehicleParams vehicle;
+  SafetyFilterParams params = enabled();
+  params.within_fan = within_fan;
+  const SafetyFilter filter(params, vehicle, kDt, std::nullopt, elevation);
+  UavState s{Vec3::Zero(), 0.0, vehicle.v_min, 0.0};
+  for (double t = 0.0; t < 2.0; t += kDt) {
+    const Vec3 u = filter.filter(input(s, near), {0, 0, 10.0 * (vehicle.climb_max - s.hdot)});
+    s = integrate(s, solve_instruction(s, u, vehicle), vehicle, kDt);
+  }
+  return s.hdot;
+}
+
+TEST(SafetyFilter, NearAnObstacleBoundedVerticallyClimbsNoSteeperThanItsTopRingLooks) {
+  // A box 25 m off to the side whose underside is 8 m up: in reach, never in the way.
+  const std::vector<ObstacleEstimate> box = {prism({20, 15}, 3, 8, 20)};
+  const double climb_max = VehicleParams{}.climb_max;
+  // Rings up to 30 deg at 5 m/s: at most 5 tan 30 = 2.89 m/s, where the top ring looks
+  // along the path; the vehicle alone would climb at 5.
+  EXPECT_NEAR(climb_after_two_seconds(kPi / 6.0, true, box), 5.0 * std::tan(kPi / 6.0), 0.05);
+  EXPECT_NEAR(climb_after_two_seconds(kPi / 6.0, false, box), climb_max, 0.05);
+  // Among columns, or in open air, there is nothing above to run into.
+  EXPECT_NEAR(climb_after_two_seconds(kPi / 6.0, true, {circle({20, 15}, 3)}), climb_max, 0.05);
+  EXPECT_NEAR(climb_after_two_seconds(kPi / 6.0, true, {}), climb_max, 0.05);
+  // The oracle sees all round, a single ring nothing off level: neither bounds the climb.
+  EXPECT_NEAR(climb_after_two_seconds(kPi / 2.0, true, box), climb_max, 0.05);
+  EXPECT_NEAR(climb_after_two_seconds(0.0, true, box), climb_max, 0.05);
 }
 
 TEST(SafetyFilter, WrapsAnyControllerAndIsOffByDefault) {

@@ -222,6 +222,30 @@ TEST(Perception, ALongWallIsAChainOfSmallCirclesOnItsFace) {
   }
 }
 
+TEST(Perception, AUavUnderABoxSeesItsUndersideOverhead) {
+  // A 30 x 30 x 8 m box whose underside is 3 m above the UAV, which flies beneath it:
+  // only the upper rings hit, all around, at one height. The estimate holds the UAV
+  // horizontally, so its bottom is what keeps them apart (an extent circle was
+  // kilometres wide, its near side metres beside the UAV).
+  ObstacleSpec slab;
+  slab.shape = ShapeType::box;
+  slab.center = {5, 0, 27};
+  slab.size = {30, 30, 8};
+  test::SensingRig rig({slab}, SensorConfig{});
+  for (int k = 0; k < 20; ++k) {
+    const double t = 0.025 * k;
+    const auto& est = rig.sense(Vec3(-2 + 5 * t, 0, 20), 0.0, t, static_cast<std::uint64_t>(k));
+    if (k < 2) continue;
+    ASSERT_FALSE(est.empty()) << "t = " << t;
+    for (const ObstacleEstimate& e : est) {
+      EXPECT_LT(gap_to(e), 0.0) << "over the UAV, t = " << t;
+      EXPECT_LE(e.radius, 15.0) << "no wider than the rays' reach, t = " << t;
+      EXPECT_GE(e.bottom, 20.0) << "t = " << t;
+      EXPECT_LE(e.bottom, 23.0) << "never above the underside, t = " << t;
+    }
+  }
+}
+
 /// A wall 200 m long along x at y = 7 (face at y = 6) moving at (vx, vy), seen by a UAV
 /// flying along it at 10 m/s from x = -20; the links reported after `seconds`.
 std::vector<ObstacleEstimate> moving_wall_links(double vx, double vy, double seconds, const SensorConfig& cfg) {
