@@ -1,6 +1,8 @@
 #include "starling/sim/neighbour_lists.hpp"
 
+#include <algorithm>
 #include <cassert>
+#include <limits>
 
 namespace starling {
 
@@ -35,12 +37,25 @@ bool NeighbourLists::begin_step(std::span<const Vec3> points) {
 
 void NeighbourLists::refill(std::size_t i) { grid_.query(static_cast<int>(i), radius_ + skin_, lists_[i]); }
 
-void NeighbourLists::query(std::size_t i, std::vector<int>& out) const {
-  out.clear();
-  const Vec3& p = points_[i];
+double NeighbourLists::query(std::size_t i, std::vector<int>& out) const {
+  // Branch-free: about a third of a list lies in the skin, at random, so a
+  // branch on the distance test is mispredicted often.
+  const std::vector<int>& list = lists_[i];
+  out.resize(list.size());
+  const Vec3 p = points_[i];
   const double r2 = radius_ * radius_;
-  for (int j : lists_[i])
-    if ((points_[static_cast<std::size_t>(j)] - p).squaredNorm() <= r2) out.push_back(j);
+  constexpr double kNone = std::numeric_limits<double>::infinity();
+  double nearest2 = kNone;
+  std::size_t kept = 0;
+  for (int j : list) {
+    const double d2 = (points_[static_cast<std::size_t>(j)] - p).squaredNorm();
+    const bool within = d2 <= r2;
+    out[kept] = j;
+    kept += within ? 1 : 0;
+    nearest2 = std::min(nearest2, within ? d2 : kNone);
+  }
+  out.resize(kept);
+  return nearest2;
 }
 
 }  // namespace starling

@@ -29,11 +29,13 @@ void communicate(const Model& m, State& s, Workspace& w) {
       return;
     }
     if (rebuild) w.neighbours.refill(i);
-    w.neighbours.query(i, heard);
-    if (s.any_stopped) std::erase_if(heard, [&](int j) { return !s.flying[static_cast<std::size_t>(j)]; });
-    double nearest2 = std::numeric_limits<double>::infinity();
-    for (int j : heard)
-      nearest2 = std::min(nearest2, (w.positions[static_cast<std::size_t>(j)] - w.positions[i]).squaredNorm());
+    double nearest2 = w.neighbours.query(i, heard);
+    if (s.any_stopped) {
+      std::erase_if(heard, [&](int j) { return !s.flying[static_cast<std::size_t>(j)]; });
+      nearest2 = std::numeric_limits<double>::infinity();
+      for (int j : heard)
+        nearest2 = std::min(nearest2, (w.positions[static_cast<std::size_t>(j)] - w.positions[i]).squaredNorm());
+    }
     w.nearest[i] = std::sqrt(nearest2);
     // Who could hear whom: a silent radio neither sends nor receives.
     if (!round.sent || !s.radio_ok[i]) heard.clear();

@@ -1,5 +1,5 @@
-// Phase "evaluate": Bullet's contact checks against the safety zones and
-// between UAV bodies, and the metrics of the step (of the UAVs still flying).
+// Phase "evaluate": the metrics of the step (of the UAVs still flying), from
+// Bullet's contact checks (made alongside "communicate", see step.cpp).
 
 #include <algorithm>
 
@@ -12,7 +12,6 @@ constexpr std::size_t kClearanceBlock = 256;  // UAVs per block: one block up to
 }  // namespace
 
 void evaluate(const Model& m, State& s, Workspace& w) {
-  w.world.check_contacts(s.contacts);
   MetricsInput in;
   in.t = m.time(s.step);
   in.uavs = s.uavs;

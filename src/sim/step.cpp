@@ -4,6 +4,8 @@
 
 #include "step.hpp"
 
+#include <chrono>
+
 #include "starling/common/errors.hpp"
 #include "starling/common/number_format.hpp"
 #include "starling/sim/initial_state.hpp"
@@ -11,6 +13,24 @@
 namespace starling {
 
 namespace {
+
+/// The Bullet world's poses and its contact pass, serial in Bullet, on one
+/// thread while the radio runs on the others: they share no data (Bullet reads
+/// the body positions, writes the contacts; the radio reads the positions and
+/// believed states, writes the rounds and neighbour lists), so the outputs are
+/// the same whatever runs when. Returns the Bullet part's own seconds.
+double sync_and_communicate(const Model& m, State& s, Workspace& w) {
+  double bullet_seconds = 0.0;
+  w.parallel.alongside(
+      [&] {
+        const auto start = PhaseTimes::Clock::now();
+        w.world.sync(m.time(s.step), w.positions);
+        w.world.check_contacts(s.contacts);
+        bullet_seconds = std::chrono::duration<double>(PhaseTimes::Clock::now() - start).count();
+      },
+      [&] { phase::communicate(m, s, w); });
+  return bullet_seconds;
+}
 
 /// Per-UAV slots of the state, with room so that steps do not allocate.
 void size_state(const Model& m, State& s) {
@@ -56,8 +76,7 @@ State initial_state(const Model& m, Workspace& w) {
   }
   phase::apply_faults(m, s);
   phase::update_positions(m, s, w);
-  w.world.sync(0.0, w.positions);
-  phase::communicate(m, s, w);
+  sync_and_communicate(m, s, w);
   phase::evaluate(m, s, w);
   return s;
 }
@@ -77,9 +96,8 @@ void step(const Model& m, State& s, Workspace& w) {
   t = times.add(StepPhase::leader, t);
   phase::apply_faults(m, s);
   phase::update_positions(m, s, w);
-  w.world.sync(m.time(s.step), w.positions);
   t = times.add(StepPhase::world_sync, t);
-  phase::communicate(m, s, w);
+  times.seconds[static_cast<std::size_t>(StepPhase::world_sync)] += sync_and_communicate(m, s, w);
   t = times.add(StepPhase::communicate, t);
   phase::evaluate(m, s, w);
   times.add(StepPhase::evaluate, t);

@@ -14,7 +14,8 @@ namespace starling {
 /// The state at step 0: drawn initial states, faults due at t = 0 applied,
 /// the first broadcasts sent and the state evaluated.
 State initial_state(const Model& m, Workspace& w);
-/// One step of dt: sense, decide and integrate, advance, faults, sync, communicate, evaluate.
+/// One step of dt: sense, decide and integrate, advance, faults, then Bullet's
+/// sync and contact pass alongside communicate, then evaluate.
 void step(const Model& m, State& s, Workspace& w);
 /// Brings the workspace in line with a state put in place from outside (restore):
 /// the Bullet world gets the state's obstacle and UAV poses.
@@ -32,7 +33,7 @@ void apply_faults(const Model& m, State& s);
 void update_positions(const Model& m, const State& s, Workspace& w);
 /// Broadcasts of the state just reached, for the next step.
 void communicate(const Model& m, State& s, Workspace& w);
-/// Contacts and the metrics of the current state.
+/// The metrics of the current state (its contacts already checked).
 void evaluate(const Model& m, State& s, Workspace& w);
 /// UAV i's navigation solution at step k.
 void believe(const Model& m, State& s, std::size_t i, std::uint64_t k);

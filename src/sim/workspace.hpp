@@ -9,7 +9,9 @@
 #include <oneapi/tbb/enumerable_thread_specific.h>
 #include <oneapi/tbb/parallel_for.h>
 #include <oneapi/tbb/task_arena.h>
+#include <oneapi/tbb/task_group.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <vector>
 
@@ -58,17 +60,50 @@ struct Parallel {
       for (std::size_t i = n * k / t; i < n * (k + 1) / t; ++i) fn(i, blocks[k]);
     });
   }
+
+  template <class Side, class Main>
+  void alongside(Side&& side, Main&& main) {
+    WorkerThreads thread(1, side);  // joined before return, also if main throws
+    main();
+  }
 #else
   tbb::task_arena arena;
   tbb::enumerable_thread_specific<Scratch> scratch;  // one per worker thread, made with room to spare
 
+  /// Chunks of up to 16 items, fewer when there are few: about eight chunks
+  /// per thread at least, so uneven items (a UAV casting rays at an
+  /// obstacle, another in open air) still share out evenly.
+  std::size_t grain(std::size_t n) const {
+    const auto threads = static_cast<std::size_t>(arena.max_concurrency());
+    return std::clamp<std::size_t>(n / (8 * threads), 1, 16);
+  }
+
   template <class Fn>
   void for_each(std::size_t n, Fn&& fn) {
     arena.execute([&] {
-      tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 16), [&](const tbb::blocked_range<std::size_t>& r) {
+      tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, grain(n)), [&](const tbb::blocked_range<std::size_t>& r) {
         Scratch& s = scratch.local();
         for (std::size_t i = r.begin(); i != r.end(); ++i) fn(i, s);
       });
+    });
+  }
+
+  /// Runs `side`, serial work that shares no data with `main`, as one task
+  /// while `main` (which may call for_each) runs; returns when both are done.
+  /// A free thread steals `side` first (the oldest task), so with two threads
+  /// it runs beside main's loops instead of after them; with one, in turn.
+  template <class Side, class Main>
+  void alongside(Side&& side, Main&& main) {
+    arena.execute([&] {
+      tbb::task_group group;
+      group.run([&] { side(); });
+      try {
+        main();
+      } catch (...) {
+        group.wait();
+        throw;
+      }
+      group.wait();
     });
   }
 #endif

@@ -66,7 +66,8 @@ CollisionWorld::CollisionWorld(const std::vector<ObstacleSpec>& obstacles, int u
                                double safety_margin, double ray_mesh_tolerance, std::optional<double> ground)
     : impl_(std::make_unique<Impl>()) {
   Impl& w = *impl_;
-  // Objects enter the world in the first sync(), already at their places.
+  // Objects enter the world in the first sync(), already at their places, and
+  // pair up in the first contact pass (check_contacts ends the deferral).
   // Added at the origin, 10,000 identical boxes make a degenerate DBVT whose
   // insertions cost O(n) each (1.3 s for murmuration), and immediate pairing
   // would pair every proxy with all the others piled up there.
@@ -300,6 +301,11 @@ ContactReport CollisionWorld::check_contacts() {
 void CollisionWorld::check_contacts(ContactReport& report) {
   Impl& w = *impl_;
   w.world.computeOverlappingPairs();
+  // Everything is in place now: from here on a leaf that moves finds its new
+  // pairs as it moves, instead of every pass colliding the whole tree with
+  // itself. A pair whose bounds overlap is in the cache either way, and those
+  // are the only pairs the near callback passes on, so contacts are the same.
+  w.broadphase.m_deferedcollide = false;
   w.dispatcher.dispatchAllCollisionPairs(w.broadphase.getOverlappingPairCache(), w.world.getDispatchInfo(),
                                          &w.dispatcher);
   report.obstacle_pairs = report.uav_pairs = 0;

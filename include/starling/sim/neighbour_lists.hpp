@@ -28,8 +28,9 @@ class NeighbourLists {
   bool begin_step(std::span<const Vec3> points);
   /// Rebuilds point i's list (after begin_step returned true).
   void refill(std::size_t i);
-  /// Ids j != i with |p_j - p_i| <= radius, ascending.
-  void query(std::size_t i, std::vector<int>& out) const;
+  /// Ids j != i with |p_j - p_i| <= radius, ascending; returns the least
+  /// |p_j - p_i|^2 of them (+inf if none).
+  double query(std::size_t i, std::vector<int>& out) const;
   /// Every id in the grid's cell order at the last build: nearby points
   /// together (less so as they move on), for work that groups points by place.
   std::span<const int> build_order() const { return order_; }

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <random>
 #include <vector>
 
 namespace starling {
@@ -39,6 +41,34 @@ TEST(NearestNeighbours, UsesThreeDimensionalDistance) {
                                              {2, Vec3(2, 0, 4), Vec3::Zero(), Mode::collective}};  // 4.47 m
   TopologicalBuffer buffer;
   EXPECT_EQ(ids(nearest_neighbours(Vec3::Zero(), n, 15.0, 1, buffer)), (std::vector<int>{1}));
+}
+
+// Against the definition: sort by (distance, input index), keep the first k
+// within R, return them in input order. Coordinates on a coarse integer grid,
+// so many neighbours tie at the k-th distance.
+TEST(NearestNeighbours, AgreesWithSortingOnInboxesFullOfTies) {
+  std::mt19937 rng(11);
+  std::uniform_int_distribution<int> coordinate(-4, 4), size(0, 90), k_of(1, 12);
+  TopologicalBuffer buffer;
+  for (int trial = 0; trial < 2000; ++trial) {
+    std::vector<NeighbourBroadcast> n;
+    const int count = size(rng);
+    for (int j = 0; j < count; ++j)
+      n.push_back({j, Vec3(coordinate(rng), coordinate(rng), coordinate(rng)), Vec3::Zero(), Mode::collective});
+    const int k = k_of(rng);
+    const double R = 1.0 + trial % 6;
+    std::vector<std::pair<double, int>> by_distance;
+    for (int j = 0; j < count; ++j) {
+      const double r2 = n[static_cast<std::size_t>(j)].q.squaredNorm();
+      if (r2 <= R * R) by_distance.emplace_back(r2, j);
+    }
+    std::sort(by_distance.begin(), by_distance.end());
+    by_distance.resize(std::min<std::size_t>(by_distance.size(), static_cast<std::size_t>(k)));
+    std::vector<int> want;
+    for (const auto& [r2, j] : by_distance) want.push_back(j);
+    std::sort(want.begin(), want.end());
+    ASSERT_EQ(ids(nearest_neighbours(Vec3::Zero(), n, R, k, buffer)), want) << "trial " << trial;
+  }
 }
 
 }  // namespace
