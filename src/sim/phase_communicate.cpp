@@ -46,7 +46,7 @@ void communicate(const Model& m, State& s, Workspace& w) {
       counts.in_range += static_cast<std::int64_t>(heard.size());
       counts.received += static_cast<std::int64_t>(heard.size());
     }
-  });
+  }, kRadioLoopSerialBelow);
   if (ideal) return;
   // Delivery reads every sender's slot of the round, so it runs after the round is written.
   const std::int64_t from = k - m.radio.delay_steps();
@@ -58,7 +58,7 @@ void communicate(const Model& m, State& s, Workspace& w) {
         m.radio.receive(held, static_cast<int>(i), from, r.heard[i], r.broadcasts, s.radio_counts[i]);
     }
     m.radio.forget(held, k);
-  });
+  }, kRadioLoopSerialBelow);
 }
 
 }  // namespace starling::phase

@@ -92,7 +92,9 @@ void decide_and_integrate(const Model& m, State& s, Workspace& w) {
   }
   s.uavs.swap(w.next);
   s.modes.swap(w.next_modes);
-  w.parallel.for_each(s.uavs.size(), [&](std::size_t i, Scratch&) { believe(m, s, i, static_cast<std::uint64_t>(s.step + 1)); });
+  w.parallel.for_each(
+      s.uavs.size(), [&](std::size_t i, Scratch&) { believe(m, s, i, static_cast<std::uint64_t>(s.step + 1)); },
+      kCheapLoopSerialBelow);
 }
 
 }  // namespace starling::phase

@@ -23,6 +23,14 @@ void sync_workspace(const Model& m, const State& s, Workspace& w);
 
 namespace phase {
 
+// Swarm sizes below which a phase's loop runs on the calling thread
+// (Parallel::for_each): where each UAV's share is cheaper than a few
+// microseconds of fork and join. A UAV's navigation update is ~0.1 us, its
+// radio round ~1 us with 50 neighbours (obstacle_dense, 50 UAVs: 1.64x -> see
+// docs/PERFORMANCE.md for the measured effect).
+inline constexpr std::size_t kCheapLoopSerialBelow = 1024;
+inline constexpr std::size_t kRadioLoopSerialBelow = 128;
+
 /// Sensing of the current step (skipped if done already, see sense_ahead).
 void sense(const Model& m, State& s, Workspace& w);
 /// Decisions from the current state and integration to the next step's states.

@@ -54,7 +54,11 @@ struct Parallel {
   std::vector<Scratch> blocks;  // one per thread, each thread's block of UAVs
 
   template <class Fn>
-  void for_each(std::size_t n, Fn&& fn) {
+  void for_each(std::size_t n, Fn&& fn, std::size_t serial_below = 2) {
+    if (n < serial_below) {
+      for (std::size_t i = 0; i < n; ++i) fn(i, blocks[0]);
+      return;
+    }
     const std::size_t t = blocks.size();
     run_jobs(t, static_cast<int>(t), [&](std::size_t k) {
       for (std::size_t i = n * k / t; i < n * (k + 1) / t; ++i) fn(i, blocks[k]);
@@ -70,16 +74,25 @@ struct Parallel {
   tbb::task_arena arena;
   tbb::enumerable_thread_specific<Scratch> scratch;  // one per worker thread, made with room to spare
 
-  /// Chunks of up to 16 items, fewer when there are few: about eight chunks
+  /// Chunks of up to 16 items, fewer when there are few: about 32 chunks
   /// per thread at least, so uneven items (a UAV casting rays at an
   /// obstacle, another in open air) still share out evenly.
   std::size_t grain(std::size_t n) const {
     const auto threads = static_cast<std::size_t>(arena.max_concurrency());
-    return std::clamp<std::size_t>(n / (8 * threads), 1, 16);
+    return std::clamp<std::size_t>(n / (32 * threads), 1, 16);
   }
 
+  /// fn(i, scratch) for every i in [0, n), in parallel unless n is below
+  /// `serial_below`: for a loop of cheap items over a small swarm, handing
+  /// out the work costs more than doing it (a fork and join is microseconds,
+  /// a UAV's navigation update tens of nanoseconds).
   template <class Fn>
-  void for_each(std::size_t n, Fn&& fn) {
+  void for_each(std::size_t n, Fn&& fn, std::size_t serial_below = 2) {
+    if (n < serial_below) {
+      Scratch& s = scratch.local();
+      for (std::size_t i = 0; i < n; ++i) fn(i, s);
+      return;
+    }
     arena.execute([&] {
       tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, grain(n)), [&](const tbb::blocked_range<std::size_t>& r) {
         Scratch& s = scratch.local();
