@@ -9,9 +9,11 @@
         out/scenes/filtered/runs.csv
 
 `generate` writes scene_NNN.yaml (docs/SCENARIOS.md), a catalogue scenes.csv (one row per
-scene: what was drawn, and the leader-path checks below) and three sweep files: the starling
-safe profile with the plain baseline, the calibrated profile, and the baseline with the safety
-filter (docs/MODEL.md, "The safety filter"; its runs are a sweep directory named `filtered`). Each scene
+scene: what was drawn, and the leader-path checks below) and five sweep files: the starling
+safe profile with the plain baseline, the calibrated profile, the baseline with the safety
+filter (docs/MODEL.md, "The safety filter"; its runs are a sweep directory named `filtered`), and
+the safe profile and the filtered baseline again with `sensor.chains: any` (docs/MODEL.md,
+Sensing, "Walls and buildings"; directories `safe_chains` and `filtered_chains`). Each scene
 draws, from its own seeded stream:
   - a swarm of 10-200 UAVs (log-uniform), its initial box grown with the cube root of the count;
   - a leader path: straight, turning (constant turn rate), climbing, or an expression path
@@ -364,8 +366,13 @@ def generate(args):
     (out / "sweep_safe.yaml").write_text(head + "controllers: [starling, olfati_saber]\nset:\n  controller.profile: safe\n")
     (out / "sweep_calibrated.yaml").write_text(head + "controllers: [starling]\nset:\n  controller.profile: calibrated\n")
     (out / "sweep_filtered.yaml").write_text(head + "controllers: [olfati_saber]\nset:\n  controller.safety_filter: true\n")
-    print(f"{args.count} scenes in {out}; catalogue {out / 'scenes.csv'}; "
-          "sweeps sweep_safe.yaml, sweep_calibrated.yaml, sweep_filtered.yaml")
+    # The two safety configurations with chains for clusters of any shape (docs/MODEL.md, Sensing).
+    chains = "  sensor.chains: any\n"
+    (out / "sweep_safe_chains.yaml").write_text(head + "controllers: [starling]\nset:\n  controller.profile: safe\n" + chains)
+    (out / "sweep_filtered_chains.yaml").write_text(
+        head + "controllers: [olfati_saber]\nset:\n  controller.safety_filter: true\n" + chains)
+    print(f"{args.count} scenes in {out}; catalogue {out / 'scenes.csv'}; sweeps sweep_safe.yaml, sweep_calibrated.yaml, "
+          "sweep_filtered.yaml, sweep_safe_chains.yaml, sweep_filtered_chains.yaml")
 
 
 def report(args):
@@ -390,7 +397,9 @@ def report(args):
             bound = f"0 (rule of three: < {3 / n:.3f})" if k == 0 else f"{k / n:.3f} (Wilson: < {wilson_upper(k, n):.3f})"
             touching = sum(1 for r in chosen if float(r["contacts.uav_contact_steps"]) > 0)
             order = sum(float(r["order.mean"]) for r in chosen) / n
-            profile = label if controller == "starling" else ("safety_filter" if label == "filtered" else "-")
+            # A sweep directory's name labels the profile: filtered* is the baseline with the filter.
+            profile = label if controller == "starling" else (
+                "safety_filter" + label[len("filtered"):] if label.startswith("filtered") else "-")
             kind = "leader makes it impossible" if apart else "feasible"
             print(f"| {controller} | {profile} | {kind}: {n} | {n - k} | {bound} | {touching} | {order:.3f} |")
             if not apart:

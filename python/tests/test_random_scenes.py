@@ -40,16 +40,19 @@ def test_the_same_seed_draws_the_same_scenes(tmp_path):
 
 def test_report_summarises_a_sweep_over_the_scenes(tmp_path):
     generate(tmp_path, "--count", "4", "--seed", "2")
-    sweep = (tmp_path / "sweep_filtered.yaml").read_text().replace("set:\n", "set:\n  duration: 0.5\n")
-    (tmp_path / "short.yaml").write_text(sweep)
-    runs = tmp_path / "filtered"
-    subprocess.run([EXE, "sweep", str(tmp_path / "short.yaml"), "--out", str(runs), "--jobs", "1", "--no-plots"],
-                   check=True, capture_output=True, text=True)
-    done = subprocess.run([sys.executable, SCRIPT, "report", str(tmp_path), str(runs / "runs.csv")],
+    runs = []
+    for name in ("filtered", "filtered_chains"):  # the directory's name labels the profile
+        sweep = (tmp_path / f"sweep_{name}.yaml").read_text().replace("set:\n", "set:\n  duration: 0.5\n")
+        (tmp_path / f"short_{name}.yaml").write_text(sweep)
+        runs.append(tmp_path / name)
+        subprocess.run([EXE, "sweep", str(tmp_path / f"short_{name}.yaml"), "--out", str(runs[-1]), "--jobs", "1",
+                        "--no-plots"], check=True, capture_output=True, text=True)
+    done = subprocess.run([sys.executable, SCRIPT, "report", str(tmp_path), *(str(r / "runs.csv") for r in runs)],
                           check=True, capture_output=True, text=True)
-    table = [line for line in done.stdout.splitlines() if line.startswith("| olfati_saber | safety_filter |")]
-    scenes = sum(int(line.split("|")[3].split(":")[1]) for line in table)
-    assert scenes == 4, done.stdout
+    for profile in ("safety_filter", "safety_filter_chains"):
+        table = [line for line in done.stdout.splitlines() if line.startswith(f"| olfati_saber | {profile} |")]
+        scenes = sum(int(line.split("|")[3].split(":")[1]) for line in table)
+        assert scenes == 4, done.stdout
 
 
 def test_explain_finds_every_uav_that_touched_an_obstacle(tmp_path):

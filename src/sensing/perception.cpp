@@ -116,9 +116,10 @@ bool is_horizontal_face(std::span<const Vec2> points, const Vec2& viewpoint, std
 }
 
 /// What the tracker gets (s.measurements): the clusters that were not merged, a wall or a
-/// building (an unfitted, huge extent circle) as a chain of small circles, a horizontal face
+/// building (an unfitted, huge extent circle on a polyline; with `any_shape`, of any shape
+/// spanning a wall's length) as a chain of small circles, a horizontal face
 /// as the circle enclosing its hits, each with its cluster's vertical extent.
-void collect_measurements(int clusters, const Vec2& viewpoint, double tolerance, PerceptionScratch& s) {
+void collect_measurements(int clusters, const Vec2& viewpoint, double tolerance, bool any_shape, PerceptionScratch& s) {
   s.measurements.clear();
   for (int c = 0; c < clusters; ++c) {
     if (s.merged_into[static_cast<std::size_t>(c)] >= 0) continue;
@@ -139,7 +140,8 @@ void collect_measurements(int clusters, const Vec2& viewpoint, double tolerance,
     const std::size_t first = s.measurements.size();
     if (may_be_wall(m.circle)) {
       sort_by_bearing(points_of(s, c), viewpoint, s.merged_points);
-      if (is_polygonal(s.merged_points, tolerance, s.vertices)) {
+      // is_polygonal fills the vertices whenever the hits span a wall's length.
+      if (is_polygonal(s.merged_points, tolerance, s.vertices) || (any_shape && spans_a_wall(s.merged_points))) {
         append_chain(s.merged_points, viewpoint, s.vertices, s.measurements);
         for (std::size_t k = first; k < s.measurements.size(); ++k) {
           s.measurements[k].bottom = extent.bottom;
@@ -190,7 +192,7 @@ void Perception::update(const RayFan& fan, const SensorReading& reading, Percept
 
   gather_best_rings(fan, clusters, s);
   fit_and_merge(fan, clusters, view.origin, fit_tolerance_, s);
-  collect_measurements(clusters, view.origin, fit_tolerance_, s);
+  collect_measurements(clusters, view.origin, fit_tolerance_, config_.chains == ChainShapes::any, s);
   tracker_.update(view, s.measurements);
 }
 

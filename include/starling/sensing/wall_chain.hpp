@@ -30,6 +30,11 @@ inline bool may_be_wall(const CircleEstimate& c) { return !c.fitted && c.radius 
 /// `points` sorted by bearing from `viewpoint` into `sorted`.
 void sort_by_bearing(std::span<const Vec2> points, const Vec2& viewpoint, std::vector<Vec2>& sorted);
 
+/// Whether hits sorted by bearing are enough for a chain: three or more, spanning at least kMinWallSpan.
+inline bool spans_a_wall(std::span<const Vec2> sorted) {
+  return sorted.size() >= 3 && (sorted.back() - sorted.front()).norm() >= kMinWallSpan;
+}
+
 /// Whether the hits (sorted by bearing) lie within `tolerance` of a polyline
 /// (Douglas-Peucker) with at most one straight piece per three hits, and span
 /// at least kMinWallSpan: flat faces do; arcs of round obstacles do not. When

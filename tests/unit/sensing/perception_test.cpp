@@ -222,6 +222,48 @@ TEST(Perception, ALongWallIsAChainOfSmallCirclesOnItsFace) {
   }
 }
 
+/// Level-ring hits of the rig's last reading that lie outside every estimate's circle (by more than 5 cm).
+int hits_outside_estimates(const test::SensingRig& rig, const std::vector<ObstacleEstimate>& est) {
+  const RayFan& fan = rig.sensor.fan();
+  const double cp = std::cos(rig.reading.heading), sp = std::sin(rig.reading.heading);
+  int outside = 0;
+  for (std::size_t r = 0; r < fan.size(); ++r) {
+    if (!std::isfinite(rig.reading.ranges[r]) || fan.rays()[r].elevation != 0.0) continue;
+    const Vec2 hit = horizontal(rig.reading.origin + rig.reading.ranges[r] * fan.direction(r, cp, sp));
+    bool inside = false;
+    for (const ObstacleEstimate& e : est) inside = inside || (hit - e.center).norm() <= e.radius + 0.05;
+    outside += inside ? 0 : 1;
+  }
+  return outside;
+}
+
+TEST(Perception, WithChainsOfAnyShapeBothArmsOfANotchAreSeen) {
+  // Two tall cylinders of radius 17 m overlapping ahead of the UAV: one
+  // cluster, two arcs meeting in a notch 12 m ahead, their nearest points 8 m
+  // away at +-37 deg. No circle fits, and the arcs are not a polyline. With
+  // `chains: flat` the cluster is one extent circle anchored on one arm, and
+  // the other arm lies outside it: a UAV turning along that "wall" flies into
+  // it (generated scene_105). With `any` it is a chain of small circles that
+  // holds every hit.
+  const std::vector<ObstacleSpec> notch = {test::tall_cylinder(20, 15, 17), test::tall_cylinder(20, -15, 17)};
+  for (ChainShapes chains : {ChainShapes::flat, ChainShapes::any}) {
+    SensorConfig config;
+    config.chains = chains;
+    test::SensingRig rig(notch, config);
+    rig.sense({0, 0, 0}, 0.0, 0.0, 0);
+    const auto& est = rig.sense({0, 0, 0}, 0.0, 0.025, 1);
+    if (chains == ChainShapes::flat) {
+      EXPECT_GT(hits_outside_estimates(rig, est), 0) << "flat: the far arm is outside the extent circle";
+      continue;
+    }
+    EXPECT_EQ(hits_outside_estimates(rig, est), 0);
+    double nearest = 1e9;
+    for (const ObstacleEstimate& e : est) nearest = std::min(nearest, gap_to(e));
+    EXPECT_LE(nearest, 8.0 + 0.05);
+    EXPECT_GE(nearest, 8.0 - 2.0 * kChainLinkRadius - 0.05);
+  }
+}
+
 TEST(Perception, AUavUnderABoxSeesItsUndersideOverhead) {
   // A 30 x 30 x 8 m box whose underside is 3 m above the UAV, which flies beneath it:
   // only the upper rings hit, all around, at one height. The estimate holds the UAV
