@@ -34,7 +34,8 @@ import time
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
 
-def run(exe, scenario, out, sets=(), threads=1):
+def run(exe, scenario, out, sets=(), threads=1, cpu=None):
+    """One run; a 1-thread run on `cpu` alone when it is given (os.sched_setaffinity)."""
     args = [exe, "run", scenario, "--out", out, "--force", "--quiet", "--threads", str(threads)]
     for s in sets:
         args += ["--set", s]
@@ -42,7 +43,8 @@ def run(exe, scenario, out, sets=(), threads=1):
     # give the maximum over every child so far). stderr goes to a file, so a
     # chatty child can never block on a full pipe.
     with tempfile.TemporaryFile(mode="w+") as err:
-        proc = subprocess.Popen(args, stdout=subprocess.DEVNULL, stderr=err, text=True)
+        pin = (lambda: os.sched_setaffinity(0, {cpu})) if cpu is not None and threads == 1 else None
+        proc = subprocess.Popen(args, stdout=subprocess.DEVNULL, stderr=err, text=True, preexec_fn=pin)
         _, status, usage = os.wait4(proc.pid, 0)
         proc.returncode = os.waitstatus_to_exitcode(status)  # reaped here: tell Popen not to wait again
         if proc.returncode != 0:
@@ -75,10 +77,15 @@ def main():
                     help="PNG of the cost curve (gnuplot); empty to skip")
     ap.add_argument("--doc", default=os.path.join(ROOT, "docs/PERFORMANCE.md"),
                     help="Markdown file whose block between the bench markers is replaced by the results table; empty to skip")
+    ap.add_argument("--cpu", type=int, default=os.cpu_count() - 1,
+                    help="CPU every 1-thread run is pinned to, so the runs of a ratio share one core (default: the "
+                         "last; -1: not pinned). On a shared VM one core can be slower than another for some runs")
     args = ap.parse_args()
+    cpu = args.cpu if args.cpu >= 0 and os.cpu_count() > 1 else None
     work = tempfile.mkdtemp(prefix="starling-bench-")
     scen = lambda name: os.path.join(ROOT, "scenarios", name + ".yaml")
-    results = {"machine": {"host": platform.node(), "cpus": os.cpu_count(), "platform": platform.platform()},
+    results = {"machine": {"host": platform.node(), "cpus": os.cpu_count(), "platform": platform.platform(),
+                           "single_thread_cpu": cpu},
                "date": time.strftime("%Y-%m-%d %H:%M:%S"),
                "commit": subprocess.run(["git", "-C", ROOT, "rev-parse", "--short", "HEAD"], capture_output=True,
                                         text=True).stdout.strip()}
@@ -90,7 +97,7 @@ def main():
         for k in range(repeats):
             for name, scenario, sets, threads in variants:
                 out = os.path.join(work, f"{name}_{k}")
-                timing, summary, peak = run(args.exe, scenario, out, sets, threads)
+                timing, summary, peak = run(args.exe, scenario, out, sets, threads, cpu)
                 runs[name].append((timing["wall_seconds"], summary, peak, out))
                 print(f"{name} run {k + 1}: {timing['wall_seconds']:.3f} s, "
                       f"{summary['simulated_seconds'] / timing['wall_seconds']:.2f}x real time", file=sys.stderr)
@@ -151,7 +158,8 @@ def main():
         for mode in curve:
             out = os.path.join(work, f"scale_{mode}_{n}")
             timing, summary, peak = run(args.exe, scen("murmuration"), out,
-                                        scaled_box(n) + ["duration=2", f"controller.interaction={mode}"], threads=1)
+                                        scaled_box(n) + ["duration=2", f"controller.interaction={mode}"], threads=1,
+                                        cpu=cpu)
             cost = timing["wall_seconds"] / (summary["steps"] * n)
             curve[mode].append({"uavs": n, "wall_seconds": timing["wall_seconds"], "seconds_per_uav_step": cost,
                                 "peak_rss_mib": peak / 1024})
@@ -209,7 +217,10 @@ def write_table(r, path):
     lines = [BEGIN,
              f"Measured on {r['date']} at commit {r['commit']} with `python3 scripts/bench.py` ({m['cpus']} CPUs, "
              f"{m['platform']}); medians of runs interleaved across the variants, wall time of the run itself "
-             "(timing.json). Written by the command; do not edit by hand.",
+             "(timing.json)"
+             + (f"; every 1-thread run pinned to CPU {m['single_thread_cpu']}" if m.get("single_thread_cpu") is not None
+                else "")
+             + ". Written by the command; do not edit by hand.",
              "",
              "| target | goal | measured | verdict |", "|---|---|---|---|"]
     lines += [f"| {a} | {b} | {c} | {d} |" for a, b, c, d in rows]
