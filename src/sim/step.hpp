@@ -24,10 +24,9 @@ void sync_workspace(const Model& m, const State& s, Workspace& w);
 namespace phase {
 
 // Swarm sizes below which a phase's loop runs on the calling thread
-// (Parallel::for_each): where each UAV's share is cheaper than a few
-// microseconds of fork and join. A UAV's navigation update is ~0.1 us, its
-// radio round ~1 us with 50 neighbours (obstacle_dense, 50 UAVs: 1.64x -> see
-// docs/PERFORMANCE.md for the measured effect).
+// (Parallel::for_each): where the whole loop costs about as much as a fork
+// and join (microseconds). A UAV's navigation update takes ~0.1 us, its radio
+// round ~1 us with 50 neighbours.
 inline constexpr std::size_t kCheapLoopSerialBelow = 1024;
 inline constexpr std::size_t kRadioLoopSerialBelow = 128;
 
