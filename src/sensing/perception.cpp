@@ -140,8 +140,8 @@ void collect_measurements(int clusters, const Vec2& viewpoint, double tolerance,
     const std::size_t first = s.measurements.size();
     if (may_be_wall(m.circle)) {
       sort_by_bearing(points_of(s, c), viewpoint, s.merged_points);
-      // is_polygonal fills the vertices whenever the hits span a wall's length.
-      if (is_polygonal(s.merged_points, tolerance, s.vertices) || (any_shape && spans_a_wall(s.merged_points))) {
+      if (polyline_vertices(s.merged_points, tolerance, s.vertices) &&
+          (any_shape || is_flat(s.vertices, s.merged_points.size()))) {
         append_chain(s.merged_points, viewpoint, s.vertices, s.measurements);
         for (std::size_t k = first; k < s.measurements.size(); ++k) {
           s.measurements[k].bottom = extent.bottom;

@@ -62,12 +62,12 @@ Vec2 face_normal(const Vec2& a, const Vec2& b, const Vec2& centre, const Vec2& v
 
 }  // namespace
 
-bool is_polygonal(std::span<const Vec2> sorted, double tolerance, std::vector<std::size_t>& vertices) {
-  if (!spans_a_wall(sorted)) return false;
+bool polyline_vertices(std::span<const Vec2> sorted, double tolerance, std::vector<std::size_t>& vertices) {
+  if (sorted.size() < 3 || (sorted.back() - sorted.front()).norm() < kMinWallSpan) return false;
   vertices.assign(1, 0);
   inner_vertices(sorted, 0, sorted.size() - 1, tolerance, vertices);
   vertices.push_back(sorted.size() - 1);
-  return 3 * (vertices.size() - 1) <= sorted.size();  // straight pieces: one per three hits at most
+  return true;
 }
 
 void append_chain(std::span<const Vec2> sorted, const Vec2& viewpoint, std::span<const std::size_t> vertices,

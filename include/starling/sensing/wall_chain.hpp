@@ -30,21 +30,19 @@ inline bool may_be_wall(const CircleEstimate& c) { return !c.fitted && c.radius 
 /// `points` sorted by bearing from `viewpoint` into `sorted`.
 void sort_by_bearing(std::span<const Vec2> points, const Vec2& viewpoint, std::vector<Vec2>& sorted);
 
-/// Whether hits sorted by bearing are enough for a chain: three or more, spanning at least kMinWallSpan.
-inline bool spans_a_wall(std::span<const Vec2> sorted) {
-  return sorted.size() >= 3 && (sorted.back() - sorted.front()).norm() >= kMinWallSpan;
-}
+/// Whether the hits (sorted by bearing) are enough for a chain: three or
+/// more, spanning at least kMinWallSpan. If so, `vertices` gets the
+/// Douglas-Peucker polyline within `tolerance` of them (indices into sorted).
+bool polyline_vertices(std::span<const Vec2> sorted, double tolerance, std::vector<std::size_t>& vertices);
 
-/// Whether the hits (sorted by bearing) lie within `tolerance` of a polyline
-/// (Douglas-Peucker) with at most one straight piece per three hits, and span
-/// at least kMinWallSpan: flat faces do; arcs of round obstacles do not. When
-/// the span is long enough, `vertices` gets the polyline's (indices into sorted).
-bool is_polygonal(std::span<const Vec2> sorted, double tolerance, std::vector<std::size_t>& vertices);
+/// Whether that polyline is made of straight pieces, at most one per three
+/// of its `hits`: flat faces are; arcs of round obstacles are not.
+inline bool is_flat(std::span<const std::size_t> vertices, std::size_t hits) { return 3 * (vertices.size() - 1) <= hits; }
 
 /// Appends to `out` the links of the chain over the hits (sorted by bearing):
 /// runs spanning at most 2 kChainLinkRadius, each an (unfitted) circle at its
 /// centroid through its farthest hit, with the normal of the polyline piece
-/// it lies on (toward `viewpoint`; `vertices` from is_polygonal): the
+/// it lies on (toward `viewpoint`; `vertices` from polyline_vertices): the
 /// direction in which the tracker can see the face move.
 void append_chain(std::span<const Vec2> sorted, const Vec2& viewpoint, std::span<const std::size_t> vertices,
                   std::vector<ClusterMeasurement>& out);
