@@ -43,6 +43,14 @@ ObstacleSpec tall_cylinder(double x, double y, double r) {
   return o;
 }
 
+ObstacleSpec box(const Vec3& center, const Vec3& size) {
+  ObstacleSpec o;
+  o.shape = ShapeType::box;
+  o.center = center;
+  o.size = size;
+  return o;
+}
+
 Scenario shipped_scenario(const std::string& name, const std::vector<std::string>& overrides) {
   std::vector<Override> o;
   for (const auto& s : overrides) o.push_back(Override::parse(s));

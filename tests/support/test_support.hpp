@@ -27,6 +27,8 @@ Scenario shipped_scenario(const std::string& name, const std::vector<std::string
 std::uint64_t state_hash(const Scenario& s, int threads);
 /// A static vertical cylinder of radius r at (x, y), spanning z in [-50, 400] like the paper's.
 ObstacleSpec tall_cylinder(double x, double y, double r);
+/// A static box of edges `size` centred on `center`.
+ObstacleSpec box(const Vec3& center, const Vec3& size);
 
 struct CommandResult {
   int exit_code = -1;

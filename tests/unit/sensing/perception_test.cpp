@@ -199,11 +199,7 @@ TEST(Perception, ALongWallIsAChainOfSmallCirclesOnItsFace) {
   // are collinear, so no circle fits and the extent circle would be huge; the
   // wall becomes a chain of small circles centred on its face (y = 6) that
   // contain the hits: the nearest is between 6 m and two link radii nearer.
-  ObstacleSpec wall;
-  wall.shape = ShapeType::box;
-  wall.center = {0, 7, 0};
-  wall.size = {200, 2, 400};
-  test::SensingRig rig({wall}, SensorConfig{});
+  test::SensingRig rig({test::box({0, 7, 0}, {200, 2, 400})}, SensorConfig{});
   for (int k = 0; k < 40; ++k) {
     const double t = 0.025 * k;
     const Vec3 p(-20 + 10 * t, 0, 20);
@@ -269,11 +265,7 @@ TEST(Perception, AUavUnderABoxSeesItsUndersideOverhead) {
   // only the upper rings hit, all around, at one height. The estimate holds the UAV
   // horizontally, so its bottom is what keeps them apart (an extent circle was
   // kilometres wide, its near side metres beside the UAV).
-  ObstacleSpec slab;
-  slab.shape = ShapeType::box;
-  slab.center = {5, 0, 27};
-  slab.size = {30, 30, 8};
-  test::SensingRig rig({slab}, SensorConfig{});
+  test::SensingRig rig({test::box({5, 0, 27}, {30, 30, 8})}, SensorConfig{});
   for (int k = 0; k < 20; ++k) {
     const double t = 0.025 * k;
     const auto& est = rig.sense(Vec3(-2 + 5 * t, 0, 20), 0.0, t, static_cast<std::uint64_t>(k));
@@ -291,10 +283,7 @@ TEST(Perception, AUavUnderABoxSeesItsUndersideOverhead) {
 /// A wall 200 m long along x at y = 7 (face at y = 6) moving at (vx, vy), seen by a UAV
 /// flying along it at 10 m/s from x = -20; the links reported after `seconds`.
 std::vector<ObstacleEstimate> moving_wall_links(double vx, double vy, double seconds, const SensorConfig& cfg) {
-  ObstacleSpec wall;
-  wall.shape = ShapeType::box;
-  wall.center = {0, 9, 0};
-  wall.size = {200, 2, 400};
+  ObstacleSpec wall = test::box({0, 9, 0}, {200, 2, 400});
   wall.motion.type = MotionType::constant_velocity;
   wall.motion.velocity = {vx, vy, 0};
   test::SensingRig rig({wall}, cfg);

@@ -97,11 +97,7 @@ TEST_P(RayTargets, ElevatedRaysHitSpheresAndBoxesWhereGeometrySays) {
   s.shape = ShapeType::sphere;
   s.center = {10, 0, 0};
   s.radius = 3;
-  ObstacleSpec b;
-  b.shape = ShapeType::box;
-  b.center = {0, 10, 0};
-  b.size = {4, 4, 4};
-  CollisionWorld world({s, b}, 1, 0.5, 0.0, GetParam());
+  CollisionWorld world({s, test::box({0, 10, 0}, {4, 4, 4})}, 1, 0.5, 0.0, GetParam());
   const std::vector<Vec3> uav{Vec3::Zero()};
   world.sync(0.0, uav);
   const std::vector<int> both{0, 1};
@@ -126,13 +122,7 @@ namespace {
 /// A UAV at the origin facing a wall 8 m ahead, wide enough for every ray of
 /// a 1-degree, one-ring fan within +-60 degrees.
 struct FacingWall {
-  static ObstacleSpec wall() {
-    ObstacleSpec w;
-    w.shape = ShapeType::box;
-    w.center = {9, 0, 0};
-    w.size = {2, 40, 40};
-    return w;
-  }
+  static ObstacleSpec wall() { return test::box({9, 0, 0}, {2, 40, 40}); }
   FacingWall() { world.sync(0.0, std::vector<Vec3>{Vec3::Zero()}); }
   ScanCounts scan(const RangeSensor& sensor, const ScanKey& key, SensorReading& out) {
     return sensor.scan(world, Vec3::Zero(), 0.0, 0.0, key, scratch, out);

@@ -18,13 +18,7 @@
 namespace starling {
 namespace {
 
-ObstacleSpec box(const Vec3& center, const Vec3& size) {
-  ObstacleSpec o;
-  o.shape = ShapeType::box;
-  o.center = center;
-  o.size = size;
-  return o;
-}
+using test::box;
 
 /// The estimates of `obstacle` after three readings from p (the track is then confirmed).
 std::vector<ObstacleEstimate> sensed(const ObstacleSpec& obstacle, const Vec3& p) {

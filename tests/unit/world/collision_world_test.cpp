@@ -61,11 +61,7 @@ TEST(CollisionWorld, SpheresAndBoxes) {
   s.shape = ShapeType::sphere;
   s.center = {0, 0, 0};
   s.radius = 3;
-  ObstacleSpec b;
-  b.shape = ShapeType::box;
-  b.center = {20, 0, 0};
-  b.size = {4, 4, 4};
-  CollisionWorld world({s, b}, 3, 0.5, 0.0);
+  CollisionWorld world({s, test::box({20, 0, 0}, {4, 4, 4})}, 3, 0.5, 0.0);
   const std::vector<Vec3> uavs{Vec3(3.3, 0, 0), Vec3(22.4, 0, 0), Vec3(10, 0, 0)};
   world.sync(0.0, uavs);
   const ContactReport r = world.check_contacts();
@@ -90,13 +86,7 @@ ShapeCase sphere_case() {
   s.radius = 4;
   return {s, 4.0};
 }
-ShapeCase box_case() {
-  ObstacleSpec b;
-  b.shape = ShapeType::box;
-  b.center = {0, 0, 0};
-  b.size = {8, 8, 8};
-  return {b, 4.0};
-}
+ShapeCase box_case() { return {test::box({0, 0, 0}, {8, 8, 8}), 4.0}; }
 
 // Both ray targets (tessellated surface and exact convex shape) and all three shapes.
 class RayTargetShapes : public ::testing::TestWithParam<std::tuple<double, int>> {

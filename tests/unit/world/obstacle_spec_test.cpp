@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "support/test_support.hpp"
+
 namespace starling {
 namespace {
 
@@ -59,10 +61,7 @@ TEST(ObstacleGeometry, SignedDistances) {
   EXPECT_NEAR(s.signed_distance({0, 6, 10}, 0), 2, 1e-12);
   EXPECT_NEAR(s.cross_section_radius(10, 0), 4, 1e-12);
   EXPECT_NEAR(s.cross_section_radius(14, 0), 0, 1e-12);
-  ObstacleSpec b;
-  b.shape = ShapeType::box;
-  b.center = {0, 0, 0};
-  b.size = {2, 4, 6};
+  const ObstacleSpec b = test::box({0, 0, 0}, {2, 4, 6});
   EXPECT_NEAR(b.signed_distance({3, 0, 0}, 0), 2, 1e-12);
   EXPECT_NEAR(b.signed_distance({0, 0, 0}, 0), -1, 1e-12);
   EXPECT_NEAR(b.signed_distance({2, 3, 0}, 0), std::sqrt(2.0), 1e-12);
