@@ -24,6 +24,11 @@ void SafetyFilterParams::visit(ParamVisitor& v) {
   v.flag("safety_filter_within_fan", within_fan,
          "near an obstacle bounded vertically, climb and descend no more steeply than the sensor's top and bottom "
          "rings look");
+  v.flag("safety_filter_neighbours", neighbours,
+         "keep clear of the other UAVs too, each moving on at its broadcast velocity (docs/MODEL.md, The safety "
+         "filter)");
+  v.number("safety_filter_neighbour_margin", neighbour_margin, Bound::non_negative(),
+           "m, kept between two bodies when safety_filter_neighbours is on");
 }
 
 namespace {
@@ -45,8 +50,12 @@ double prism_distance(const ObstacleEstimate& o, const Vec3& q, double t, bool s
   return across > 0.0 && up > 0.0 ? std::hypot(across, up) : std::max(across, up);
 }
 
+/// m, between the centres of position q and UAV b moved on by its broadcast velocity for t.
+double uav_distance(const NeighbourBroadcast& b, const Vec3& q, double t) { return (q - (b.q + t * b.p)).norm(); }
+
 /// Clearance of position q at time t to every estimate in reach and the
-/// ground: the smallest distance less `inflate` (body + margin).
+/// ground: the smallest distance less `inflate` (body + margin); and to every
+/// UAV in reach, less `around.uav_inflate`.
 double clearance(const Surroundings& around, const Vec3& q, double t, double inflate) {
   double c = q.z() - around.ground - inflate;
   if (around.overflow) {
@@ -54,6 +63,12 @@ double clearance(const Surroundings& around, const Vec3& q, double t, double inf
   } else {
     for (std::size_t k = 0; k < around.count; ++k)
       c = std::min(c, prism_distance(*around.near[k], q, t, around.swept) - inflate);
+  }
+  if (around.uav_overflow) {
+    for (const NeighbourBroadcast& b : around.all_uavs) c = std::min(c, uav_distance(b, q, t) - around.uav_inflate);
+  } else {
+    for (std::size_t k = 0; k < around.uav_count; ++k)
+      c = std::min(c, uav_distance(*around.near_uavs[k], q, t) - around.uav_inflate);
   }
   return c;
 }
@@ -118,6 +133,13 @@ bool SafetyFilter::reachable(const DecisionInput& in, const ObstacleEstimate& o)
          o.vertical_gap(in.self.q.z()) - inflate_ <= climb_reach_ * horizon;
 }
 
+bool SafetyFilter::reachable(const DecisionInput& in, const NeighbourBroadcast& b) const {
+  const double horizon = p_.horizon + rollout_dt_;
+  // In 3-D: the UAV's fastest is v_max across and climb_reach_ up or down.
+  const double apart = (in.self.q - b.q).norm() - 2.0 * vehicle_.body_radius - p_.neighbour_margin;
+  return apart <= (std::hypot(vehicle_.v_max, climb_reach_) + b.p.norm()) * horizon;
+}
+
 Rollout SafetyFilter::start(const Surroundings& around, const Vec3* first) const {
   Rollout r{around.self, 0.0, std::numeric_limits<double>::infinity()};
   if (first) fly(around, r, *first, dt_);
@@ -175,6 +197,18 @@ BackupChoice SafetyFilter::choose_backup(const Surroundings& around, const Vec3&
   return best;
 }
 
+SafetyFilter::GateChoice SafetyFilter::gate(const Surroundings& around, const Vec3& u, VerticalBackup away) const {
+  // u is kept while it leaves a backup that is safe, or, inside the margin
+  // already, one that gets no worse (a UAV must be able to leave). When no
+  // backup is safe now either, the one that gets closest is flown if it
+  // does better than u followed by any backup.
+  const double floor = std::min(0.0, clearance(around, around.self.position, 0.0, inflate_));
+  const BackupChoice after_u = choose_backup(around, u, &u, floor, away);
+  if (after_u.safe) return {false, {}, true};
+  const BackupChoice now = choose_backup(around, u, nullptr, floor, away);
+  return {now.safe || now.clearance > after_u.clearance, now.backup, now.safe};
+}
+
 Vec3 SafetyFilter::filter(const DecisionInput& in, const Vec3& commanded, FilterVerdict* verdict) const {
   FilterVerdict v;
   // Nothing within what the UAV and the obstacles can close in one horizon:
@@ -204,13 +238,24 @@ Vec3 SafetyFilter::filter(const DecisionInput& in, const Vec3& commanded, Filter
                                                                           : -std::numeric_limits<double>::infinity();
     away = in.self.q.z() < middle ? VerticalBackup::descend : VerticalBackup::climb;
   }
+  if (p_.neighbours) {
+    around.all_uavs = in.neighbours;
+    around.uav_inflate = 2.0 * vehicle_.body_radius + p_.neighbour_margin;
+    for (const NeighbourBroadcast& b : in.neighbours) {
+      if (!reachable(in, b)) continue;
+      if (around.uav_count < Surroundings::kCapacity)
+        around.near_uavs[around.uav_count++] = &b;
+      else
+        around.uav_overflow = true;
+    }
+  }
   // The ground is a top below every UAV: in reach, it is the nearest bounded surface when
   // nothing bounded is nearer.
   if (ground_ && in.self.q.z() - *ground_ - inflate_ <= climb_reach_ * (p_.horizon + rollout_dt_)) {
     around.ground = *ground_;
     if (in.self.q.z() - *ground_ < nearest) away = VerticalBackup::climb;
   }
-  v.in_reach = around.count > 0 || std::isfinite(around.ground);
+  v.in_reach = around.count > 0 || around.uav_count > 0 || std::isfinite(around.ground);
   v.vertical = away != VerticalBackup::keep;
   // Near an obstacle bounded vertically, where no ray looks no estimate can warn
   // of the rest of it: the command is kept within the fan before it is checked;
@@ -218,20 +263,20 @@ Vec3 SafetyFilter::filter(const DecisionInput& in, const Vec3& commanded, Filter
   const Vec3 u = bounded_in_reach ? within_fan(in, commanded) : commanded;
   Vec3 flown = u;
   if (v.in_reach) {
-    // u is kept while it leaves a backup that is safe, or, inside the margin
-    // already, one that gets no worse (a UAV must be able to leave). When no
-    // backup is safe now either, the one that gets closest is flown if it
-    // does better than u followed by any backup.
-    const double floor = std::min(0.0, clearance(around, in.self.q, 0.0, inflate_));
-    const BackupChoice after_u = choose_backup(around, u, &u, floor, away);
-    if (!after_u.safe) {
-      const BackupChoice now = choose_backup(around, u, nullptr, floor, away);
-      if (now.safe || now.clearance > after_u.clearance) {
-        v.kept = false;
-        v.backup = now.backup;
-        const Vec3 c = backup_command(around.self, in.self.psi + now.backup.turn, now.backup, dt_);
-        flown = {c.x(), c.y(), now.backup.vertical == VerticalBackup::keep ? u.z() : c.z()};
-      }
+    GateChoice g = gate(around, u, away);
+    // The other UAVs never cost obstacle safety: when no backup keeps clear of
+    // both, the filter decides as if the UAVs were not there.
+    const bool obstacles_in_reach = around.count > 0 || std::isfinite(around.ground);
+    if (!g.safe && around.uav_count > 0 && obstacles_in_reach) {
+      around.uav_count = 0;
+      around.uav_overflow = false;
+      g = gate(around, u, away);
+    }
+    if (g.replace) {
+      v.kept = false;
+      v.backup = g.backup;
+      const Vec3 c = backup_command(around.self, in.self.psi + g.backup.turn, g.backup, dt_);
+      flown = {c.x(), c.y(), g.backup.vertical == VerticalBackup::keep ? u.z() : c.z()};
     }
   }
   if (verdict) *verdict = v;

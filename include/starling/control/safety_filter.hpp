@@ -40,9 +40,14 @@ struct SafetyFilterParams {
   /// than the sensor's top and bottom rings look, so the UAV flies only where
   /// its rays can see the rest of it.
   bool within_fan = true;
+  /// Keep clear of the other UAVs too: each a sphere of the body radius at
+  /// its broadcast position, moved on by its broadcast velocity.
+  bool neighbours = false;
+  double neighbour_margin = 1.0;  ///< m, kept between two bodies when `neighbours`
 
   /// Keys `safety_filter`, `safety_filter_margin`, `safety_filter_horizon`, `safety_filter_accel`,
-  /// `safety_filter_motion`, `safety_filter_within_fan`.
+  /// `safety_filter_motion`, `safety_filter_within_fan`, `safety_filter_neighbours`,
+  /// `safety_filter_neighbour_margin`.
   void visit(ParamVisitor& v);
 };
 
@@ -82,7 +87,7 @@ struct Rollout {
 
 /// What the filter decided at one step (tests and diagnostics).
 struct FilterVerdict {
-  bool in_reach = false;  ///< some estimate could be reached within the horizon
+  bool in_reach = false;  ///< some estimate (or, with `neighbours`, some UAV) could be reached within the horizon
   bool vertical = false;  ///< one of those is bounded vertically: the backups climb, level off or descend
   bool kept = true;       ///< the controller's command was flown
   Backup backup;          ///< the manoeuvre flown instead, when not kept
@@ -92,9 +97,10 @@ struct FilterVerdict {
 inline constexpr double kRolloutStep = 0.05;
 
 /// What the backups are checked against: the UAV's own state and the
-/// estimates within the filter's reach. The others stay farther than the
-/// margin over the whole horizon, so they can decide nothing (docs/MODEL.md,
-/// "The safety filter"); leaving them out of the rollouts changes no output.
+/// estimates (and, with `neighbours`, the other UAVs) within the filter's
+/// reach. The others stay farther than the margin over the whole horizon, so
+/// they can decide nothing (docs/MODEL.md, "The safety filter"); leaving them
+/// out of the rollouts changes no output.
 struct Surroundings {
   static constexpr std::size_t kCapacity = 32;
   UavState self;
@@ -102,6 +108,11 @@ struct Surroundings {
   std::size_t count = 0;
   std::span<const ObstacleEstimate> all;  ///< checked instead when more than kCapacity are in reach
   bool overflow = false;
+  std::array<const NeighbourBroadcast*, kCapacity> near_uavs{};  ///< the UAVs in reach, in input order
+  std::size_t uav_count = 0;
+  std::span<const NeighbourBroadcast> all_uavs;  ///< checked instead when more than kCapacity are in reach
+  bool uav_overflow = false;
+  double uav_inflate = 0.0;  ///< m, two body radii + the neighbour margin
   bool swept = false;  ///< FilterMotion::swept
   double ground = -std::numeric_limits<double>::infinity();  ///< m, the ground's height when it is in reach
 };
@@ -123,6 +134,14 @@ class SafetyFilter {
   /// descending, `away` first; with `away` = keep, only holding the climb rate.
   BackupChoice choose_backup(const Surroundings& around, const Vec3& u, const Vec3* first, double floor,
                              VerticalBackup away) const;
+  /// The gatekeeper's rule on `u` (docs/MODEL.md): whether to fly a backup
+  /// instead, which one, and whether some backup is safe at all.
+  struct GateChoice {
+    bool replace = false;
+    Backup backup;
+    bool safe = false;
+  };
+  GateChoice gate(const Surroundings& around, const Vec3& u, VerticalBackup away) const;
   /// The flight so far when `first` (if any) has been flown for one step.
   Rollout start(const Surroundings& around, const Vec3* first) const;
   /// One step of `u` for dt.
@@ -140,6 +159,8 @@ class SafetyFilter {
   /// Whether UAV and estimate could come within the margin of each other
   /// before the last rollout step (the filter's reach).
   bool reachable(const DecisionInput& in, const ObstacleEstimate& o) const;
+  /// The same for another UAV, moving at its broadcast velocity.
+  bool reachable(const DecisionInput& in, const NeighbourBroadcast& b) const;
 
   SafetyFilterParams p_;
   VehicleParams vehicle_;

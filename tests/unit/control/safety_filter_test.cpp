@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <limits>
 #include <optional>
 #include <vector>
@@ -276,6 +277,65 @@ TEST(SafetyFilter, NearAnObstacleBoundedVerticallyClimbsNoSteeperThanItsTopRingL
   // The oracle sees all round, a single ring nothing off level: neither bounds the climb.
   EXPECT_NEAR(climb_after_two_seconds(kPi / 2.0, true, box), climb_max, 0.05);
   EXPECT_NEAR(climb_after_two_seconds(0.0, true, box), climb_max, 0.05);
+}
+
+/// Two UAVs on crossing paths, each seeking its goal through the filter and
+/// hearing the other's state as a broadcast; returns the closest their
+/// centres come (m).
+double closest_crossing(bool neighbours) {
+  const VehicleParams vehicle;
+  SafetyFilterParams p = enabled();
+  p.neighbours = neighbours;
+  const SafetyFilter filter(p, vehicle, kDt);
+  // Head for the same point from 90 deg apart, 40 m out each, at full speed.
+  std::array<UavState, 2> s = {UavState{{-40, 0, 0}, 0.0, 15, 0.0}, UavState{{0, -40, 0}, kPi / 2, 15, 0.0}};
+  const std::array<Vec3, 2> goal = {Vec3(60, 0, 0), Vec3(0, 60, 0)};
+  double closest = std::numeric_limits<double>::infinity();
+  for (double t = 0.0; t < 6.0; t += kDt) {
+    std::array<Vec3, 2> u;
+    for (int i = 0; i < 2; ++i) {
+      const UavState& other = s[static_cast<std::size_t>(1 - i)];
+      const std::array<NeighbourBroadcast, 1> heard = {NeighbourBroadcast{1 - i, other.position, velocity_vector(other)}};
+      DecisionInput in = input(s[static_cast<std::size_t>(i)], {});
+      in.neighbours = heard;
+      u[static_cast<std::size_t>(i)] =
+          filter.filter(in, seek(s[static_cast<std::size_t>(i)], goal[static_cast<std::size_t>(i)], vehicle));
+    }
+    for (std::size_t i = 0; i < 2; ++i) s[i] = integrate(s[i], solve_instruction(s[i], u[i], vehicle), vehicle, kDt);
+    closest = std::min(closest, (s[0].position - s[1].position).norm());
+  }
+  return closest;
+}
+
+TEST(SafetyFilter, WithNeighboursTwoUavsOnCrossingPathsKeepTheirMargin) {
+  const VehicleParams vehicle;
+  const double contact = 2.0 * vehicle.body_radius;
+  ASSERT_LT(closest_crossing(false), contact) << "without the neighbours the two must collide for this test to mean something";
+  EXPECT_GT(closest_crossing(true), contact + SafetyFilterParams{}.neighbour_margin - 0.1);
+}
+
+TEST(SafetyFilter, WhenNoBackupClearsBothANeighbourIsLeftOut) {
+  // A flockmate 6 m ahead coming head-on (closing at 30 m/s: no backup keeps
+  // its margin) and a cylinder 12 m ahead: the filter decides as it would
+  // without the flockmate, so the UAV does not trade the cylinder for it.
+  const VehicleParams vehicle;
+  SafetyFilterParams p = enabled();
+  p.neighbours = true;
+  const SafetyFilter with(p, vehicle, kDt), without(enabled(), vehicle, kDt);
+  const std::vector<ObstacleEstimate> ahead = {circle({17, 0.3}, 5)};
+  const std::array<NeighbourBroadcast, 1> oncoming = {NeighbourBroadcast{1, {6, 0.6, 0}, {-15, 0, 0}}};
+  DecisionInput in = input(heading_east(15), ahead);
+  const Vec3 u = seek(heading_east(15), {60, 0, 0}, vehicle);
+  const Vec3 alone = without.filter(in, u);
+  in.neighbours = oncoming;
+  EXPECT_EQ(with.filter(in, u), alone);
+  // Without the cylinder the flockmate alone is in reach, and the filter does its best against it.
+  DecisionInput open = input(heading_east(15), {});
+  open.neighbours = oncoming;
+  FilterVerdict verdict;
+  with.filter(open, u, &verdict);
+  EXPECT_TRUE(verdict.in_reach);
+  EXPECT_FALSE(verdict.kept);
 }
 
 TEST(SafetyFilter, WrapsAnyControllerAndIsOffByDefault) {
