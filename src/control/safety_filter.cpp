@@ -264,8 +264,9 @@ Vec3 SafetyFilter::filter(const DecisionInput& in, const Vec3& commanded, Filter
   Vec3 flown = u;
   if (v.in_reach) {
     GateChoice g = gate(around, u, away);
-    // The other UAVs never cost obstacle safety: when no backup keeps clear of
-    // both, the filter decides as if the UAVs were not there.
+    // The other UAVs are never traded for obstacle safety within a decision:
+    // when no backup keeps clear of both, the filter decides as if they were
+    // not there.
     const bool obstacles_in_reach = around.count > 0 || std::isfinite(around.ground);
     if (!g.safe && around.uav_count > 0 && obstacles_in_reach) {
       around.uav_count = 0;

@@ -293,13 +293,13 @@ double closest_crossing(bool neighbours) {
   double closest = std::numeric_limits<double>::infinity();
   for (double t = 0.0; t < 6.0; t += kDt) {
     std::array<Vec3, 2> u;
-    for (int i = 0; i < 2; ++i) {
-      const UavState& other = s[static_cast<std::size_t>(1 - i)];
-      const std::array<NeighbourBroadcast, 1> heard = {NeighbourBroadcast{1 - i, other.position, velocity_vector(other)}};
-      DecisionInput in = input(s[static_cast<std::size_t>(i)], {});
+    for (std::size_t i = 0; i < 2; ++i) {
+      const UavState& other = s[1 - i];
+      const std::array<NeighbourBroadcast, 1> heard = {
+          NeighbourBroadcast{static_cast<int>(1 - i), other.position, velocity_vector(other)}};
+      DecisionInput in = input(s[i], {});
       in.neighbours = heard;
-      u[static_cast<std::size_t>(i)] =
-          filter.filter(in, seek(s[static_cast<std::size_t>(i)], goal[static_cast<std::size_t>(i)], vehicle));
+      u[i] = filter.filter(in, seek(s[i], goal[i], vehicle));
     }
     for (std::size_t i = 0; i < 2; ++i) s[i] = integrate(s[i], solve_instruction(s[i], u[i], vehicle), vehicle, kDt);
     closest = std::min(closest, (s[0].position - s[1].position).norm());
@@ -310,7 +310,7 @@ double closest_crossing(bool neighbours) {
 TEST(SafetyFilter, WithNeighboursTwoUavsOnCrossingPathsKeepTheirMargin) {
   const VehicleParams vehicle;
   const double contact = 2.0 * vehicle.body_radius;
-  ASSERT_LT(closest_crossing(false), contact) << "without the neighbours the two must collide for this test to mean something";
+  ASSERT_LT(closest_crossing(false), contact) << "without the neighbours the two must collide, or the test means nothing";
   EXPECT_GT(closest_crossing(true), contact + SafetyFilterParams{}.neighbour_margin - 0.1);
 }
 
