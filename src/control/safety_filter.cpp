@@ -58,18 +58,10 @@ double uav_distance(const NeighbourBroadcast& b, const Vec3& q, double t) { retu
 /// UAV in reach, less `around.uav_inflate`.
 double clearance(const Surroundings& around, const Vec3& q, double t, double inflate) {
   double c = q.z() - around.ground - inflate;
-  if (around.overflow) {
-    for (const ObstacleEstimate& o : around.all) c = std::min(c, prism_distance(o, q, t, around.swept) - inflate);
-  } else {
-    for (std::size_t k = 0; k < around.count; ++k)
-      c = std::min(c, prism_distance(*around.near[k], q, t, around.swept) - inflate);
-  }
-  if (around.uav_overflow) {
-    for (const NeighbourBroadcast& b : around.all_uavs) c = std::min(c, uav_distance(b, q, t) - around.uav_inflate);
-  } else {
-    for (std::size_t k = 0; k < around.uav_count; ++k)
-      c = std::min(c, uav_distance(*around.near_uavs[k], q, t) - around.uav_inflate);
-  }
+  around.obstacles.for_each(
+      [&](const ObstacleEstimate& o) { c = std::min(c, prism_distance(o, q, t, around.swept) - inflate); });
+  around.uavs.for_each(
+      [&](const NeighbourBroadcast& b) { c = std::min(c, uav_distance(b, q, t) - around.uav_inflate); });
   return c;
 }
 
@@ -216,17 +208,14 @@ Vec3 SafetyFilter::filter(const DecisionInput& in, const Vec3& commanded, Filter
   // decides which way a backup climbs or descends first.
   Surroundings around;
   around.self = own_state(in);
-  around.all = in.obstacles;
+  around.obstacles.all = in.obstacles;
   around.swept = p_.motion == FilterMotion::swept;
   VerticalBackup away = VerticalBackup::keep;
   bool bounded_in_reach = false;
   double nearest = std::numeric_limits<double>::infinity();
   for (const ObstacleEstimate& o : in.obstacles) {
     if (!reachable(in, o)) continue;
-    if (around.count < Surroundings::kCapacity)
-      around.near[around.count++] = &o;
-    else
-      around.overflow = true;
+    around.obstacles.add(o);
     if (!bounded(o)) continue;
     bounded_in_reach = true;
     const double gap = std::max((in.self.q.head<2>() - o.center).norm() - o.radius, o.vertical_gap(in.self.q.z()));
@@ -239,15 +228,10 @@ Vec3 SafetyFilter::filter(const DecisionInput& in, const Vec3& commanded, Filter
     away = in.self.q.z() < middle ? VerticalBackup::descend : VerticalBackup::climb;
   }
   if (p_.neighbours) {
-    around.all_uavs = in.neighbours;
+    around.uavs.all = in.neighbours;
     around.uav_inflate = 2.0 * vehicle_.body_radius + p_.neighbour_margin;
-    for (const NeighbourBroadcast& b : in.neighbours) {
-      if (!reachable(in, b)) continue;
-      if (around.uav_count < Surroundings::kCapacity)
-        around.near_uavs[around.uav_count++] = &b;
-      else
-        around.uav_overflow = true;
-    }
+    for (const NeighbourBroadcast& b : in.neighbours)
+      if (reachable(in, b)) around.uavs.add(b);
   }
   // The ground is a top below every UAV: in reach, it is the nearest bounded surface when
   // nothing bounded is nearer.
@@ -255,7 +239,7 @@ Vec3 SafetyFilter::filter(const DecisionInput& in, const Vec3& commanded, Filter
     around.ground = *ground_;
     if (in.self.q.z() - *ground_ < nearest) away = VerticalBackup::climb;
   }
-  v.in_reach = around.count > 0 || around.uav_count > 0 || std::isfinite(around.ground);
+  v.in_reach = !around.obstacles.empty() || !around.uavs.empty() || std::isfinite(around.ground);
   v.vertical = away != VerticalBackup::keep;
   // Near an obstacle bounded vertically, where no ray looks no estimate can warn
   // of the rest of it: the command is kept within the fan before it is checked;
@@ -267,10 +251,9 @@ Vec3 SafetyFilter::filter(const DecisionInput& in, const Vec3& commanded, Filter
     // The other UAVs are never traded for obstacle safety within a decision:
     // when no backup keeps clear of both, the filter decides as if they were
     // not there.
-    const bool obstacles_in_reach = around.count > 0 || std::isfinite(around.ground);
-    if (!g.safe && around.uav_count > 0 && obstacles_in_reach) {
-      around.uav_count = 0;
-      around.uav_overflow = false;
+    const bool obstacles_in_reach = !around.obstacles.empty() || std::isfinite(around.ground);
+    if (!g.safe && !around.uavs.empty() && obstacles_in_reach) {
+      around.uavs.clear();
       g = gate(around, u, away);
     }
     if (g.replace) {

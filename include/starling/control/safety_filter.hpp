@@ -96,22 +96,44 @@ struct FilterVerdict {
 /// s, about the step of a backup rollout (a whole number of model steps).
 inline constexpr double kRolloutStep = 0.05;
 
+/// What lies within the filter's reach, of one kind (estimates, UAVs): the
+/// items in input order, or, once more than kCapacity are in reach, all of
+/// the input (`overflow`), which checks the same and merely costs more.
+template <class T>
+struct InReach {
+  static constexpr std::size_t kCapacity = 32;
+  std::array<const T*, kCapacity> near{};
+  std::size_t count = 0;
+  std::span<const T> all;  ///< the whole input, visited instead on overflow
+  bool overflow = false;
+
+  void add(const T& item) {
+    if (count < kCapacity)
+      near[count++] = &item;
+    else
+      overflow = true;
+  }
+  bool empty() const { return count == 0; }
+  void clear() { count = 0, overflow = false; }
+  template <class Visit>
+  void for_each(Visit&& visit) const {
+    if (overflow) {
+      for (const T& item : all) visit(item);
+    } else {
+      for (std::size_t k = 0; k < count; ++k) visit(*near[k]);
+    }
+  }
+};
+
 /// What the backups are checked against: the UAV's own state and the
 /// estimates (and, with `neighbours`, the other UAVs) within the filter's
 /// reach. The others stay farther than the margin over the whole horizon, so
 /// they can decide nothing (docs/MODEL.md, "The safety filter"); leaving them
 /// out of the rollouts changes no output.
 struct Surroundings {
-  static constexpr std::size_t kCapacity = 32;
   UavState self;
-  std::array<const ObstacleEstimate*, kCapacity> near{};  ///< the estimates in reach, in input order
-  std::size_t count = 0;
-  std::span<const ObstacleEstimate> all;  ///< checked instead when more than kCapacity are in reach
-  bool overflow = false;
-  std::array<const NeighbourBroadcast*, kCapacity> near_uavs{};  ///< the UAVs in reach, in input order
-  std::size_t uav_count = 0;
-  std::span<const NeighbourBroadcast> all_uavs;  ///< checked instead when more than kCapacity are in reach
-  bool uav_overflow = false;
+  InReach<ObstacleEstimate> obstacles;
+  InReach<NeighbourBroadcast> uavs;
   double uav_inflate = 0.0;  ///< m, two body radii + the neighbour margin
   bool swept = false;  ///< FilterMotion::swept
   double ground = -std::numeric_limits<double>::infinity();  ///< m, the ground's height when it is in reach
