@@ -12,8 +12,8 @@
 scene: what was drawn, and the leader-path checks below) and five sweep files: the starling
 safe profile with the plain baseline, the calibrated profile, the baseline with the safety
 filter (docs/MODEL.md, "The safety filter"; its runs are a sweep directory named `filtered`), and
-the safe profile and the filtered baseline again with `sensor.chains: any` (docs/MODEL.md,
-Sensing, "Walls and buildings"; directories `safe_chains` and `filtered_chains`). Each scene
+the safe profile and the filtered baseline again with `sensor.chains: flat` (docs/MODEL.md,
+Sensing, "Walls and buildings"; directories `safe_flat` and `filtered_flat`). Each scene
 draws, from its own seeded stream:
   - a swarm of 10-200 UAVs (log-uniform), its initial box grown with the cube root of the count;
   - a leader path: straight, turning (constant turn rate), climbing, or an expression path
@@ -366,13 +366,13 @@ def generate(args):
     (out / "sweep_safe.yaml").write_text(head + "controllers: [starling, olfati_saber]\nset:\n  controller.profile: safe\n")
     (out / "sweep_calibrated.yaml").write_text(head + "controllers: [starling]\nset:\n  controller.profile: calibrated\n")
     (out / "sweep_filtered.yaml").write_text(head + "controllers: [olfati_saber]\nset:\n  controller.safety_filter: true\n")
-    # The two safety configurations with chains for clusters of any shape (docs/MODEL.md, Sensing).
-    chains = "  sensor.chains: any\n"
-    (out / "sweep_safe_chains.yaml").write_text(head + "controllers: [starling]\nset:\n  controller.profile: safe\n" + chains)
-    (out / "sweep_filtered_chains.yaml").write_text(
-        head + "controllers: [olfati_saber]\nset:\n  controller.safety_filter: true\n" + chains)
+    # The two safety configurations with chains of flat clusters only (docs/MODEL.md, Sensing).
+    flat = "  sensor.chains: flat\n"
+    (out / "sweep_safe_flat.yaml").write_text(head + "controllers: [starling]\nset:\n  controller.profile: safe\n" + flat)
+    (out / "sweep_filtered_flat.yaml").write_text(
+        head + "controllers: [olfati_saber]\nset:\n  controller.safety_filter: true\n" + flat)
     print(f"{args.count} scenes in {out}; catalogue {out / 'scenes.csv'}; sweeps sweep_safe.yaml, sweep_calibrated.yaml, "
-          "sweep_filtered.yaml, sweep_safe_chains.yaml, sweep_filtered_chains.yaml")
+          "sweep_filtered.yaml, sweep_safe_flat.yaml, sweep_filtered_flat.yaml")
 
 
 def report(args):

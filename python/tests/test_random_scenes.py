@@ -41,7 +41,7 @@ def test_the_same_seed_draws_the_same_scenes(tmp_path):
 def test_report_summarises_a_sweep_over_the_scenes(tmp_path):
     generate(tmp_path, "--count", "4", "--seed", "2")
     runs = []
-    for name in ("filtered", "filtered_chains"):  # the directory's name labels the profile
+    for name in ("filtered", "filtered_flat"):  # the directory's name labels the profile
         sweep = (tmp_path / f"sweep_{name}.yaml").read_text().replace("set:\n", "set:\n  duration: 0.5\n")
         (tmp_path / f"short_{name}.yaml").write_text(sweep)
         runs.append(tmp_path / name)
@@ -49,7 +49,7 @@ def test_report_summarises_a_sweep_over_the_scenes(tmp_path):
                         "--no-plots"], check=True, capture_output=True, text=True)
     done = subprocess.run([sys.executable, SCRIPT, "report", str(tmp_path), *(str(r / "runs.csv") for r in runs)],
                           check=True, capture_output=True, text=True)
-    for profile in ("safety_filter", "safety_filter_chains"):
+    for profile in ("safety_filter", "safety_filter_flat"):
         table = [line for line in done.stdout.splitlines() if line.startswith(f"| olfati_saber | {profile} |")]
         scenes = sum(int(line.split("|")[3].split(":")[1]) for line in table)
         assert scenes == 4, done.stdout

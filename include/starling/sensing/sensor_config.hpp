@@ -16,9 +16,10 @@ inline constexpr std::array<std::string_view, 2> kSensorTypeNames = {"raycast", 
 
 /// Which unfitted clusters wider than an extent circle become a chain
 /// of small circles (docs/MODEL.md, Sensing, "Walls and buildings"): those
-/// whose hits lie on a polyline (`flat`: flat faces, the paper scenarios'
-/// setting), or every one whose hits span a wall's length (`any`: also the
-/// arcs of round obstacles merged into one cluster, and the notch between them).
+/// whose hits lie on a polyline (`flat`: flat faces only; docs/ROBUSTNESS.md's
+/// sweeps), or every one whose hits span a wall's length (`any`, the default:
+/// also the arcs of round obstacles merged into one cluster, and the notch
+/// between them).
 enum class ChainShapes { flat, any };
 inline constexpr std::array<std::string_view, 2> kChainShapesNames = {"flat", "any"};
 
@@ -45,7 +46,7 @@ struct SensorConfig {
   int delete_misses = 3;                ///< K: a reported track is dropped after K misses in view
   double track_accel_noise = 3.0;       ///< m/s^2, process noise of the constant-velocity Kalman filter
   double track_memory = 2.0;            ///< s, a track out of the field of view is kept this long
-  ChainShapes chains = ChainShapes::flat;  ///< which wide unfitted clusters become chains of small circles
+  ChainShapes chains = ChainShapes::any;  ///< which wide unfitted clusters become chains of small circles
 
   void visit(ParamVisitor& v) {
     v.choice("type", type, kSensorTypeNames, "raycast (Bullet ray fan) or oracle (ground truth, for comparison)");
@@ -68,7 +69,7 @@ struct SensorConfig {
     v.number("track_accel_noise", track_accel_noise, Bound::positive(), "m/s^2, tracker process noise");
     v.number("track_memory", track_memory, Bound::non_negative(), "s, how long a track out of view is kept");
     v.choice("chains", chains, kChainShapesNames,
-             "flat (only clusters on a polyline) or any: which wide unfitted clusters become chains of small circles");
+             "any (default) or flat (only clusters on a polyline): which wide unfitted clusters become chains of small circles");
   }
 };
 

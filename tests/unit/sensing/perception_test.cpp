@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <optional>
 
 #include "support/sensing_rig.hpp"
 #include "support/test_support.hpp"
@@ -240,11 +241,13 @@ TEST(Perception, WithChainsOfAnyShapeBothArmsOfANotchAreSeen) {
   // `chains: flat` the cluster is one extent circle anchored on one arm, and
   // the other arm lies outside it: a UAV turning along that "wall" flies into
   // it (generated scene_105). With `any` it is a chain of small circles that
-  // holds every hit.
+  // holds every hit. `any` is the default: a scenario that sets nothing (the
+  // third pass) sees both arms too.
   const std::vector<ObstacleSpec> notch = {test::tall_cylinder(20, 15, 17), test::tall_cylinder(20, -15, 17)};
-  for (ChainShapes chains : {ChainShapes::flat, ChainShapes::any}) {
+  for (std::optional<ChainShapes> chains : {std::optional(ChainShapes::flat), std::optional(ChainShapes::any),
+                                            std::optional<ChainShapes>()}) {
     SensorConfig config;
-    config.chains = chains;
+    if (chains) config.chains = *chains;
     test::SensingRig rig(notch, config);
     rig.sense({0, 0, 0}, 0.0, 0.0, 0);
     const auto& est = rig.sense({0, 0, 0}, 0.0, 0.025, 1);
