@@ -15,7 +15,8 @@ Targets (docs/PERFORMANCE.md):
      real-time factor, peak memory, mean order and UAV contacts; and the cost per UAV-step from
      100 to 100,000 UAVs at murmuration's initial density, metric and topological, plotted to
      docs/img/performance_cost_curve.png.
-  4. Two cores: 2 threads against 1 on murmuration and on obstacle_dense, byte-identical outputs.
+  4. Two cores: 2 threads against 1 on murmuration and on obstacle_dense, byte-identical outputs;
+     and what two CPUs give this machine: two 1-thread runs side by side against one alone.
   5. Realism switched on: obstacle_dense with --conditions realistic against ideal, 1 thread.
 Each run's wall time is the run's own (timing.json), so process start-up is excluded.
 """
@@ -34,28 +35,39 @@ import time
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
 
-def run(exe, scenario, out, sets=(), threads=1, cpu=None):
-    """One run; a 1-thread run on `cpu` alone when it is given (os.sched_setaffinity)."""
+def start(exe, scenario, out, sets=(), threads=1, cpu=None):
+    """Starts one run; a 1-thread run on `cpu` alone when it is given (os.sched_setaffinity)."""
     args = [exe, "run", scenario, "--out", out, "--force", "--quiet", "--threads", str(threads)]
     for s in sets:
         args += ["--set", s]
-    # wait4 gives this child's own peak RSS (getrusage(RUSAGE_CHILDREN) would
-    # give the maximum over every child so far). stderr goes to a file, so a
-    # chatty child can never block on a full pipe.
-    with tempfile.TemporaryFile(mode="w+") as err:
-        pin = (lambda: os.sched_setaffinity(0, {cpu})) if cpu is not None and threads == 1 else None
-        proc = subprocess.Popen(args, stdout=subprocess.DEVNULL, stderr=err, text=True, preexec_fn=pin)
+    # stderr goes to a file, so a chatty child can never block on a full pipe.
+    err = tempfile.TemporaryFile(mode="w+")
+    pin = (lambda: os.sched_setaffinity(0, {cpu})) if cpu is not None and threads == 1 else None
+    proc = subprocess.Popen(args, stdout=subprocess.DEVNULL, stderr=err, text=True, preexec_fn=pin)
+    return proc, err, args, out
+
+
+def finish(started):
+    """Waits for a run from start(); returns its timing.json, summary.json and peak RSS (KiB)."""
+    proc, err, args, out = started
+    with err:
+        # wait4 gives this child's own peak RSS (getrusage(RUSAGE_CHILDREN) would
+        # give the maximum over every child so far).
         _, status, usage = os.wait4(proc.pid, 0)
         proc.returncode = os.waitstatus_to_exitcode(status)  # reaped here: tell Popen not to wait again
         if proc.returncode != 0:
             err.seek(0)
             sys.exit(f"bench: {' '.join(args)} failed ({proc.returncode}):\n{err.read()}")
-    peak_kib = usage.ru_maxrss
     with open(os.path.join(out, "timing.json")) as f:
         timing = json.load(f)
     with open(os.path.join(out, "summary.json")) as f:
         summary = json.load(f)
-    return timing, summary, peak_kib
+    return timing, summary, usage.ru_maxrss
+
+
+def run(exe, scenario, out, sets=(), threads=1, cpu=None):
+    """One run, waited for (start, then finish)."""
+    return finish(start(exe, scenario, out, sets, threads, cpu))
 
 
 def scaled_box(count, base_count=10000, base_side=170.0):
@@ -135,6 +147,25 @@ def main():
         "ratio_realistic_over_ideal": st["dense_realistic_1"]["wall_seconds_median"] / st["dense_raycast_1"]["wall_seconds_median"],
         "target_ratio": 1.3}
 
+    # What a second CPU can give on this machine: the ray-cast run alone on each of two CPUs,
+    # then on both at once as two processes. On two real cores the pair takes as long as one
+    # run alone (2x the throughput); on a VM whose CPUs share a core or its memory path, less,
+    # and target 4's speed-ups are bounded by it.
+    if cpu is not None:
+        pair = (cpu, 0 if cpu != 0 else 1)
+        alone, together = [], []
+        for k in range(args.repeats):
+            for c in pair:
+                alone.append(run(args.exe, dense, os.path.join(work, f"alone_{c}_{k}"), ["sensor.type=raycast"], 1, c)[0])
+            started = [start(args.exe, dense, os.path.join(work, f"pair_{c}_{k}"), ["sensor.type=raycast"], 1, c)
+                       for c in pair]
+            together += [finish(s)[0] for s in started]
+        med = lambda timings: statistics.median(t["wall_seconds"] for t in timings)
+        results["machine"]["two_cpus"] = {"cpus": list(pair), "alone_wall_seconds_median": med(alone),
+                                          "together_wall_seconds_median": med(together),
+                                          "throughput": 2 * med(alone) / med(together)}
+        print(f"two CPUs: {results['machine']['two_cpus']['throughput']:.2f}x the throughput of one", file=sys.stderr)
+
     # 3 and 4 on murmuration, full duration unless told otherwise.
     sets = [f"duration={args.murmuration_seconds}"] if args.murmuration_seconds else []
     mur = interleaved([("murmuration_1", scen("murmuration"), sets, 1), ("murmuration_2", scen("murmuration"), sets, 2)],
@@ -208,7 +239,9 @@ def write_table(r, path):
                  and t3["uav_contacts_max"] == 0)),
         ("4. two cores: 2 threads against 1", ">= 1.8x on both, byte-identical outputs",
          f"murmuration {t4['murmuration_speedup']:.2f}x, obstacle_dense {t4['obstacle_dense_speedup']:.2f}x; outputs "
-         + ("identical" if t4["outputs_identical"] else "**differ**"),
+         + ("identical" if t4["outputs_identical"] else "**differ**")
+         + (f" (two independent 1-thread runs on two CPUs at once: {r['machine']['two_cpus']['throughput']:.2f}x the "
+            "throughput of one alone)" if "two_cpus" in r["machine"] else ""),
          verdict(min(t4["murmuration_speedup"], t4["obstacle_dense_speedup"]) >= 1.8 and t4["outputs_identical"])),
         ("5. realism: `obstacle_dense --conditions realistic`, 1 thread", "<= 1.3x the ideal run",
          f"{t5['ratio_realistic_over_ideal']:.2f}x", verdict(t5["ratio_realistic_over_ideal"] <= 1.3)),
