@@ -153,18 +153,21 @@ def main():
     # and target 4's speed-ups are bounded by it.
     if cpu is not None:
         pair = (cpu, 0 if cpu != 0 else 1)
-        alone, together = [], []
+        alone, together = {c: [] for c in pair}, []
         for k in range(args.repeats):
             for c in pair:
-                alone.append(run(args.exe, dense, os.path.join(work, f"alone_{c}_{k}"), ["sensor.type=raycast"], 1, c)[0])
+                alone[c].append(run(args.exe, dense, os.path.join(work, f"alone_{c}_{k}"), ["sensor.type=raycast"], 1, c)[0])
             started = [start(args.exe, dense, os.path.join(work, f"pair_{c}_{k}"), ["sensor.type=raycast"], 1, c)
                        for c in pair]
             together += [finish(s)[0] for s in started]
         med = lambda timings: statistics.median(t["wall_seconds"] for t in timings)
-        results["machine"]["two_cpus"] = {"cpus": list(pair), "alone_wall_seconds_median": med(alone),
+        # Per CPU too: on a shared VM one CPU can run the same work a third slower than the other
+        # for minutes at a time, and the 1-thread runs are all on the first of the pair.
+        results["machine"]["two_cpus"] = {"cpus": list(pair),
+                                          "alone_wall_seconds_median": {str(c): med(alone[c]) for c in pair},
                                           "together_wall_seconds_median": med(together),
-                                          "throughput": 2 * med(alone) / med(together)}
-        print(f"two CPUs: {results['machine']['two_cpus']['throughput']:.2f}x the throughput of one", file=sys.stderr)
+                                          "throughput": 2 * med(alone[pair[0]] + alone[pair[1]]) / med(together)}
+        print(f"two CPUs: {results['machine']['two_cpus']}", file=sys.stderr)
 
     # 3 and 4 on murmuration, full duration unless told otherwise.
     sets = [f"duration={args.murmuration_seconds}"] if args.murmuration_seconds else []
@@ -217,6 +220,13 @@ def verdict(ok):
     return "**met**" if ok else "**not met**"
 
 
+def two_cpus_note(m):
+    """What the machine's two CPUs gave while the targets were measured (target 4's row)."""
+    alone = ", ".join(f"CPU {c} {m['alone_wall_seconds_median'][str(c)]:.3f} s" for c in m["cpus"])
+    return (f" (the ray-cast run alone: {alone}; two at once, one per CPU: {m['throughput']:.2f}x the throughput "
+            "of one alone)")
+
+
 def write_table(r, path):
     """Replaces the block between BEGIN and END in `path` with the targets against the measurements."""
     od, t1, t2, t3, t4, t5 = (r["obstacle_dense"], r["target1_rays"], r["target2_step"], r["target3_murmuration_threads2"],
@@ -240,8 +250,7 @@ def write_table(r, path):
         ("4. two cores: 2 threads against 1", ">= 1.8x on both, byte-identical outputs",
          f"murmuration {t4['murmuration_speedup']:.2f}x, obstacle_dense {t4['obstacle_dense_speedup']:.2f}x; outputs "
          + ("identical" if t4["outputs_identical"] else "**differ**")
-         + (f" (two independent 1-thread runs on two CPUs at once: {r['machine']['two_cpus']['throughput']:.2f}x the "
-            "throughput of one alone)" if "two_cpus" in r["machine"] else ""),
+         + (two_cpus_note(r["machine"]["two_cpus"]) if "two_cpus" in r["machine"] else ""),
          verdict(min(t4["murmuration_speedup"], t4["obstacle_dense_speedup"]) >= 1.8 and t4["outputs_identical"])),
         ("5. realism: `obstacle_dense --conditions realistic`, 1 thread", "<= 1.3x the ideal run",
          f"{t5['ratio_realistic_over_ideal']:.2f}x", verdict(t5["ratio_realistic_over_ideal"] <= 1.3)),
