@@ -9,7 +9,8 @@
         out/scenes/filtered/runs.csv
 
 `generate` writes scene_NNN.yaml (docs/SCENARIOS.md), a catalogue scenes.csv (one row per
-scene: what was drawn, and the leader-path checks below) and five sweep files: the starling
+scene: what was drawn, the leader-path checks below, and whether a moving obstacle ever passes
+through another one, `moving_crosses_obstacle`) and five sweep files: the starling
 safe profile with the plain baseline, the calibrated profile, the baseline with the safety
 filter (docs/MODEL.md, "The safety filter"; its runs are a sweep directory named `filtered`), and
 the safe profile and the filtered baseline again with `sensor.chains: flat` (docs/MODEL.md,
@@ -287,6 +288,49 @@ def leader_checks(obstacles, path, duration):
     return ends, pinched
 
 
+def footprint(o, t):
+    """(kind, centre or lower corner, radius or upper corner, z range) of o at time t: a circle
+    for cylinders and spheres (a sphere over its heights), a rectangle for boxes, the bounding
+    circle of a building's footprint."""
+    c = centre_at(o, t)
+    if o["shape"] == "cylinder":
+        return "circle", c[:2], o["radius"], tuple(o["z"])
+    if o["shape"] == "sphere":
+        return "circle", c[:2], o["radius"], (c[2] - o["radius"], c[2] + o["radius"])
+    if o["shape"] == "mesh":
+        lo, hi = o["_bounds"]
+        sc = o.get("scale", 1.0)
+        r = sc * max(math.hypot(x, y) for x in (lo[0], hi[0]) for y in (lo[1], hi[1]))
+        return "circle", c[:2], r, (c[2] + sc * lo[2], c[2] + sc * hi[2])
+    h = [0.5 * v for v in o["size"]]
+    return "rect", (c[0] - h[0], c[1] - h[1]), (c[0] + h[0], c[1] + h[1]), (c[2] - h[2], c[2] + h[2])
+
+
+def overlap(a, b):
+    """Whether two footprints from footprint() share a point (their heights and their shapes)."""
+    if a[3][1] <= b[3][0] or b[3][1] <= a[3][0]:
+        return False
+    if a[0] == "rect" and b[0] == "rect":
+        return all(a[1][k] < b[2][k] and b[1][k] < a[2][k] for k in range(2))
+    if a[0] == "circle" and b[0] == "circle":
+        return math.dist(a[1], b[1]) < a[2] + b[2]
+    circle, rect = (a, b) if a[0] == "circle" else (b, a)
+    near = [min(max(circle[1][k], rect[1][k]), rect[2][k]) for k in range(2)]
+    return math.dist(near, circle[1]) < circle[2]
+
+
+def moving_crosses(obstacles, duration):
+    """Whether some moving obstacle ever overlaps another obstacle (sampled every 0.25 s): the
+    generator lets obstacles pass through each other, and a UAV between the two then has a gap
+    that closes to nothing (generated scene_153, docs/RESULTS.md)."""
+    for t in [k * 0.25 for k in range(int(duration / 0.25) + 1)]:
+        shapes = [footprint(o, t) for o in obstacles]
+        for i, o in enumerate(obstacles):
+            if "motion" in o and any(overlap(shapes[i], shapes[j]) for j in range(len(obstacles)) if j != i):
+                return True
+    return False
+
+
 def generate_scene(index, seed, urban_fraction=0.0, scene_dir=None):
     rng = random.Random(seed * 1_000_003 + index)
     # Urban draws come from a stream of their own: --urban 0 gives the scenes it always gave.
@@ -344,7 +388,8 @@ def generate_scene(index, seed, urban_fraction=0.0, scene_dir=None):
     row = {"scene": f"scene_{index:03d}", "uavs": count, "duration": duration, "leader_path": kind,
            "density": density, "obstacles": len(obstacles), "moving": moving, **shapes,
            "ground": "" if ground is None else ground,
-           "leader_ends_at_obstacle": int(ends), "leader_pinched_gap": int(pinched)}
+           "leader_ends_at_obstacle": int(ends), "leader_pinched_gap": int(pinched),
+           "moving_crosses_obstacle": int(moving_crosses(obstacles, duration))}
     return "\n".join(lines) + "\n", row
 
 
@@ -397,13 +442,24 @@ def report(args):
             bound = f"0 (rule of three: < {3 / n:.3f})" if k == 0 else f"{k / n:.3f} (Wilson: < {wilson_upper(k, n):.3f})"
             touching = sum(1 for r in chosen if float(r["contacts.uav_contact_steps"]) > 0)
             order = sum(float(r["order.mean"]) for r in chosen) / n
-            # A sweep directory's name labels the profile: filtered* is the baseline with the filter.
-            profile = label if controller == "starling" else (
-                "safety_filter" + label[len("filtered"):] if label.startswith("filtered") else "-")
+            profile = profile_of(controller, label)
             kind = "leader makes it impossible" if apart else "feasible"
             print(f"| {controller} | {profile} | {kind}: {n} | {n - k} | {bound} | {touching} | {order:.3f} |")
             if not apart:
                 failures += [(controller, profile, r) for r in unsafe]
+    if all("moving_crosses_obstacle" in s for s in scenes.values()):  # catalogues before it lack the column
+        print("\nFeasible scenes by whether a moving obstacle ever passes through another one "
+              "(`moving_crosses_obstacle` of scenes.csv):\n")
+        print("| controller | profile | a moving obstacle crosses another | scenes | fully safe | UAVs ever in a zone |")
+        print("|---|---|---|---|---|---|")
+        for (controller, label), rows in sorted(groups.items()):
+            for crossing in ("1", "0"):
+                chosen = [r for r in rows if not impossible(scenes[r["scenario"]])
+                          and scenes[r["scenario"]]["moving_crosses_obstacle"] == crossing]
+                safe = sum(1 for r in chosen if float(r["safety.min"]) >= 1.0)
+                touched = sum(int(r["contacts.uavs_ever_in_obstacle_zone"]) for r in chosen)
+                print(f"| {controller} | {profile_of(controller, label)} | {'yes' if crossing == '1' else 'no'} "
+                      f"| {len(chosen)} | {safe} | {touched} |")
     apart = [s for s in scenes.values() if impossible(s)]
     print(f"\nScenes whose leader makes safety impossible, reported apart ({len(apart)}): "
           + (", ".join(f"{s['scene']} ({'ends at an obstacle' if s['leader_ends_at_obstacle'] == '1' else 'gap under 2 m'})"
@@ -475,6 +531,13 @@ def explain(args):
     for key, n in sorted(counts.items(), key=lambda kv: (-kv[1], kv[0])):
         print("| " + " | ".join(key) + f" | {n} |")
     print("\nUAVs that touched an obstacle, per scene: " + ", ".join(f"{name} {n}" for name, n in scenes))
+
+
+def profile_of(controller, label):
+    """A sweep directory's name labels the profile: filtered* is the baseline with the filter."""
+    if controller == "starling":
+        return label
+    return "safety_filter" + label[len("filtered"):] if label.startswith("filtered") else "-"
 
 
 def impossible(scene):

@@ -50,9 +50,14 @@ def test_report_summarises_a_sweep_over_the_scenes(tmp_path):
     done = subprocess.run([sys.executable, SCRIPT, "report", str(tmp_path), *(str(r / "runs.csv") for r in runs)],
                           check=True, capture_output=True, text=True)
     for profile in ("safety_filter", "safety_filter_flat"):
-        table = [line for line in done.stdout.splitlines() if line.startswith(f"| olfati_saber | {profile} |")]
-        scenes = sum(int(line.split("|")[3].split(":")[1]) for line in table)
+        rows = [line.split("|") for line in done.stdout.splitlines() if line.startswith(f"| olfati_saber | {profile} |")]
+        table = [r for r in rows if ":" in r[3]]  # feasible: N, leader makes it impossible: N
+        scenes = sum(int(r[3].split(":")[1]) for r in table)
         assert scenes == 4, done.stdout
+        # The feasible scenes again, split by whether a moving obstacle passes through another.
+        feasible = sum(int(r[3].split(":")[1]) for r in table if r[3].strip().startswith("feasible"))
+        split = [r for r in rows if r[3].strip() in ("yes", "no")]
+        assert len(split) == 2 and sum(int(r[4]) for r in split) == feasible, done.stdout
 
 
 def test_explain_finds_every_uav_that_touched_an_obstacle(tmp_path):
@@ -91,3 +96,20 @@ def test_explain_measures_a_building_by_its_triangles():
     # Turned a quarter and doubled, the same point of the building is as far, times two.
     turned = dict(building, yaw=math.pi / 2, scale=2.0)
     assert abs(scenes.mesh_contact(turned, (10.0, 10.0, 20.0), 0.0)[0] - 14.0) < 1e-9
+
+
+def test_a_moving_obstacle_that_passes_through_another_is_flagged():
+    spec = importlib.util.spec_from_file_location("random_scenes", SCRIPT)
+    scenes = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(scenes)
+    cylinder = {"shape": "cylinder", "center": [0.0, 0.0], "radius": 5.0, "z": [0.0, 20.0]}
+    # A 4-m box 20 m from the axis of a 5-m cylinder, moving back and forth toward it: sent to
+    # x = 8 its near face stops at x = 6, 1 m short of the surface; sent to x = 6 it reaches x = 4.
+    box = lambda to_x: {"shape": "box", "center": [20.0, 0.0, 10.0], "size": [4.0, 4.0, 4.0],
+                        "motion": {"type": "back_and_forth", "to": [to_x, 0.0, 10.0], "speed": 5.0}}
+    assert not scenes.moving_crosses([cylinder, box(8.0)], 10.0)
+    assert scenes.moving_crosses([cylinder, box(6.0)], 10.0)
+    # Above the cylinder's top it passes over, not through; a static overlap is not a crossing.
+    high = dict(box(0.0), center=[20.0, 0.0, 23.0], motion={"type": "back_and_forth", "to": [0.0, 0.0, 23.0], "speed": 5.0})
+    assert not scenes.moving_crosses([cylinder, high], 10.0)
+    assert not scenes.moving_crosses([cylinder, dict(cylinder, center=[3.0, 0.0])], 10.0)
