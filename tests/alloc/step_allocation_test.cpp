@@ -26,6 +26,12 @@ void* counted(std::size_t n, std::size_t align) {
 }
 }  // namespace
 
+// These replacements are the program's new and delete, so free() does get what
+// counted() allocated; gcc, inlining them (at -O1, the sanitizer build's
+// level), pairs a `new` expression with free() and warns.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
+#endif
 void* operator new(std::size_t n) { return counted(n, 0); }
 void* operator new[](std::size_t n) { return counted(n, 0); }
 void* operator new(std::size_t n, std::align_val_t a) { return counted(n, static_cast<std::size_t>(a)); }
