@@ -19,8 +19,8 @@ void SafetyFilterParams::visit(ParamVisitor& v) {
   v.number("safety_filter_accel", accel, Bound::non_negative(),
            "m/s^2, speed change of a backup manoeuvre, toward v_min (slow) or v_max (fast)");
   v.choice("safety_filter_motion", motion, kFilterMotionNames,
-           "where an estimate is expected over the horizon: moved on by its estimated velocity, or (swept) anywhere "
-           "between standing still and there");
+           "where an estimate is expected over the horizon: moved on by its estimated velocity, (swept) anywhere "
+           "between standing still and there, or (reversing) there or as far back");
   v.flag("safety_filter_within_fan", within_fan,
          "near an obstacle bounded vertically, climb and descend no more steeply than the sensor's top and bottom "
          "rings look");
@@ -36,13 +36,14 @@ namespace {
 /// m, from position q to the prism of estimate o moved on by its velocity
 /// for `t` seconds (its circle between its bottom and top; the horizontal
 /// distance where those are open); `swept`: to the nearest of the prisms
-/// moved on for any time in [0, t].
-double prism_distance(const ObstacleEstimate& o, const Vec3& q, double t, bool swept) {
+/// moved on for any time in [0, t]; `reversing`: moved on or back.
+double prism_distance(const ObstacleEstimate& o, const Vec3& q, double t, FilterMotion motion) {
   const Vec2 travel = t * o.velocity;
   Vec2 centre = o.center + travel;
-  if (swept) {
+  if (motion != FilterMotion::estimated) {
     const double length2 = travel.squaredNorm();
-    const double along = length2 > 0.0 ? std::clamp((q.head<2>() - o.center).dot(travel) / length2, 0.0, 1.0) : 0.0;
+    const double back = motion == FilterMotion::reversing ? -1.0 : 0.0;
+    const double along = length2 > 0.0 ? std::clamp((q.head<2>() - o.center).dot(travel) / length2, back, 1.0) : 0.0;
     centre = o.center + along * travel;
   }
   const double across = (q.head<2>() - centre).norm() - o.radius;
@@ -59,7 +60,7 @@ double uav_distance(const NeighbourBroadcast& b, const Vec3& q, double t) { retu
 double clearance(const Surroundings& around, const Vec3& q, double t, double inflate) {
   double c = q.z() - around.ground - inflate;
   around.obstacles.for_each(
-      [&](const ObstacleEstimate& o) { c = std::min(c, prism_distance(o, q, t, around.swept) - inflate); });
+      [&](const ObstacleEstimate& o) { c = std::min(c, prism_distance(o, q, t, around.motion) - inflate); });
   around.uavs.for_each(
       [&](const NeighbourBroadcast& b) { c = std::min(c, uav_distance(b, q, t) - around.uav_inflate); });
   return c;
@@ -209,7 +210,7 @@ Vec3 SafetyFilter::filter(const DecisionInput& in, const Vec3& commanded, Filter
   Surroundings around;
   around.self = own_state(in);
   around.obstacles.all = in.obstacles;
-  around.swept = p_.motion == FilterMotion::swept;
+  around.motion = p_.motion;
   VerticalBackup away = VerticalBackup::keep;
   bool bounded_in_reach = false;
   double nearest = std::numeric_limits<double>::infinity();

@@ -27,8 +27,11 @@ namespace starling {
 /// there. A track's velocity comes from a few fitted centres, and a fit of a
 /// corner or a short arc can jump by metres between readings (a static wall
 /// box once read 50 m/s, away from a UAV that then flew into it).
-enum class FilterMotion : std::uint8_t { estimated, swept };
-inline constexpr std::array<std::string_view, 2> kFilterMotionNames = {"estimated", "swept"};
+/// `reversing`: anywhere along its line of motion within its estimated
+/// speed of standing still, forward or back: a track cannot foresee a
+/// reversal (obstacles that go back and forth).
+enum class FilterMotion : std::uint8_t { estimated, swept, reversing };
+inline constexpr std::array<std::string_view, 3> kFilterMotionNames = {"estimated", "swept", "reversing"};
 
 struct SafetyFilterParams {
   bool enabled = false;   ///< off in the paper presets, on in the starling `safe` profile
@@ -135,7 +138,7 @@ struct Surroundings {
   InReach<ObstacleEstimate> obstacles;
   InReach<NeighbourBroadcast> uavs;
   double uav_inflate = 0.0;  ///< m, two body radii + the neighbour margin
-  bool swept = false;  ///< FilterMotion::swept
+  FilterMotion motion = FilterMotion::estimated;
   double ground = -std::numeric_limits<double>::infinity();  ///< m, the ground's height when it is in reach
 };
 

@@ -175,6 +175,35 @@ TEST(SafetyFilter, AStaticObstacleMisreadAsFleeingIsStillAvoided) {
   EXPECT_GT(past_a_misread_cylinder(FilterMotion::estimated, {0, 0}), 0.0);
 }
 
+/// Closest approach (m, body to surface) of a UAV seeking `goal` far ahead,
+/// behind a cylinder that flies ahead of it at `speed` and turns back at
+/// `reverse_at` s (a back-and-forth threat), the estimate read right at every
+/// step, the filter set to `motion`.
+double behind_a_reversing_threat(FilterMotion motion, double speed, double reverse_at) {
+  const VehicleParams vehicle;
+  SafetyFilterParams params = enabled();
+  params.motion = motion;
+  const SafetyFilter filter(params, vehicle, kDt);
+  ObstacleEstimate threat = circle({20, 0.5}, 4, {speed, 0});
+  UavState s = heading_east(15);
+  double closest = std::numeric_limits<double>::infinity();
+  for (double t = 0.0; t < reverse_at + 3.0; t += kDt) {
+    if (t >= reverse_at) threat.velocity = {-speed, 0};
+    const Vec3 u = filter.filter(input(s, std::span<const ObstacleEstimate>(&threat, 1)), seek(s, {200, 0, 0}, vehicle));
+    s = integrate(s, solve_instruction(s, u, vehicle), vehicle, kDt);
+    threat.center += kDt * threat.velocity;
+    closest = std::min(closest, distance_to(threat, s.position) - vehicle.body_radius);
+  }
+  return closest;
+}
+
+TEST(SafetyFilter, AThreatThatTurnsBackIsAvoidedOnlyIfTheFilterAllowsForIt) {
+  // The UAV (15 m/s) gains on a threat ahead (10 m/s), which turns back toward it.
+  ASSERT_LT(behind_a_reversing_threat(FilterMotion::swept, 10, 4.0), 0.0)
+      << "a threat that may stand but not turn back must be met for this test to mean something";
+  EXPECT_GT(behind_a_reversing_threat(FilterMotion::reversing, 10, 4.0), 0.0);
+}
+
 TEST(SafetyFilter, AUavInsideTheMarginMayLeaveButNotGoDeeper) {
   const VehicleParams vehicle;
   const SafetyFilter filter(enabled(), vehicle, kDt);
