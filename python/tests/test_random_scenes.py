@@ -113,3 +113,19 @@ def test_a_moving_obstacle_that_passes_through_another_is_flagged():
     high = dict(box(0.0), center=[20.0, 0.0, 23.0], motion={"type": "back_and_forth", "to": [0.0, 0.0, 23.0], "speed": 5.0})
     assert not scenes.moving_crosses([cylinder, high], 10.0)
     assert not scenes.moving_crosses([cylinder, dict(cylinder, center=[3.0, 0.0])], 10.0)
+
+
+def test_no_crossings_draws_scenes_where_no_moving_obstacle_passes_through_another(tmp_path):
+    plain = generate(tmp_path / "plain", "--count", "12", "--seed", "1")
+    clear = generate(tmp_path / "clear", "--count", "12", "--seed", "1", "--no-crossings")
+    rows = lambda d: list(csv.DictReader(open(d / "scenes.csv")))
+    assert any(r["moving_crosses_obstacle"] == "1" for r in rows(tmp_path / "plain")), \
+        "the plain scenes must have crossings for this test to mean something"
+    assert all(r["moving_crosses_obstacle"] == "0" for r in rows(tmp_path / "clear"))
+    # The same swarms, leaders and obstacle counts; moving obstacles are kept, not dropped.
+    for a, b in zip(rows(tmp_path / "plain"), rows(tmp_path / "clear")):
+        assert (a["uavs"], a["leader_path"], a["obstacles"]) == (b["uavs"], b["leader_path"], b["obstacles"])
+    moving = lambda d: sum(int(r["moving"]) for r in rows(d))
+    assert moving(tmp_path / "clear") >= 0.8 * moving(tmp_path / "plain")
+    assert "--no-crossings" in (tmp_path / "clear" / "sweep_safe.yaml").read_text()
+    assert [p.read_text() for p in plain] != [p.read_text() for p in clear]
