@@ -175,7 +175,7 @@ TEST(SafetyFilter, AStaticObstacleMisreadAsFleeingIsStillAvoided) {
   EXPECT_GT(past_a_misread_cylinder(FilterMotion::estimated, {0, 0}), 0.0);
 }
 
-/// Closest approach (m, body to surface) of a UAV seeking `goal` far ahead,
+/// Closest approach (m, body to surface) of a UAV seeking a goal far ahead,
 /// behind a cylinder that flies ahead of it at `speed` and turns back at
 /// `reverse_at` s (a back-and-forth threat), the estimate read right at every
 /// step, the filter set to `motion`.
