@@ -25,19 +25,6 @@ double evaluation_index(double r, const Vec3& ui, const Vec3& uj, double c1, dou
   return closeness;
 }
 
-double local_order(const Vec3& qi, const Vec3& pi, std::span<const NeighbourBroadcast> neighbours, double R,
-                   bool include_self) {
-  Vec3 sum = include_self ? unit_or_zero(pi) : Vec3::Zero();
-  int count = 0;
-  for (const NeighbourBroadcast& n : neighbours) {
-    if (!in_neighbour_set(qi, n.q, R)) continue;
-    sum += unit_or_zero(n.p);
-    ++count;
-  }
-  // The printed denominator is N_i + 1 in both readings of A6.
-  return sum.norm() / static_cast<double>(count + 1);
-}
-
 double following_threshold(double phi, double alpha, ThresholdForm form) {
   switch (form) {
     case ThresholdForm::exp_neg:
@@ -52,22 +39,38 @@ double following_threshold(double phi, double alpha, ThresholdForm form) {
 
 LeaderChoice choose_local_leader(const SelfState& self, std::span<const NeighbourBroadcast> neighbours,
                                  const StarlingParams& p, bool evading_only) {
+  // One pass for phi_i (local_order's sum, in its order) and the index C_ij,
+  // so each neighbour's offset and unit velocity are computed once. The two
+  // range tests stay as they are in local_order and here (r^2 <= R^2, r <= R):
+  // they can disagree in the last bit.
   LeaderChoice c;
-  c.phi = local_order(self.q, self.p, neighbours, p.R, p.local_order_includes_self);
-  c.threshold = following_threshold(c.phi, p.alpha, p.threshold_form);
   const Vec3 ui = unit_or_zero(self.p);
+  Vec3 sum = p.local_order_includes_self ? ui : Vec3::Zero();
+  int count = 0;
   for (std::size_t k = 0; k < neighbours.size(); ++k) {
     const NeighbourBroadcast& n = neighbours[k];
-    if (evading_only && n.mode != Mode::evasion) continue;
-    const double r = (n.q - self.q).norm();
-    if (r > p.R || r < 1e-9) continue;  // outside (1), or coincident: no distance
-    const double index = evaluation_index(r, ui, unit_or_zero(n.p), p.c1, p.c2, p.index_form);
+    const Vec3 offset = n.q - self.q;
+    const double r2 = offset.squaredNorm();
+    const bool in_set = r2 <= p.R * p.R;
+    const double r = std::sqrt(r2);
+    const bool candidate = !(evading_only && n.mode != Mode::evasion) && r <= p.R && r >= 1e-9;
+    if (!in_set && !candidate) continue;
+    const Vec3 uj = unit_or_zero(n.p);
+    if (in_set) {
+      sum += uj;
+      ++count;
+    }
+    if (!candidate) continue;
+    const double index = evaluation_index(r, ui, uj, p.c1, p.c2, p.index_form);
     // Strictly greater: with neighbours sorted by id the smallest id wins ties.
     if (c.neighbour < 0 || index > c.index) {
       c.neighbour = static_cast<int>(k);
       c.index = index;
     }
   }
+  // The printed denominator is N_i + 1 in both readings of A6.
+  c.phi = sum.norm() / static_cast<double>(count + 1);
+  c.threshold = following_threshold(c.phi, p.alpha, p.threshold_form);
   if (c.neighbour >= 0 && c.index < c.threshold) c.neighbour = -1;  // trigger is max C_ij >= C*
   return c;
 }

@@ -1,7 +1,7 @@
 #pragma once
 // Local-following pattern of the starling controller (SPEC.md §3.4, eqs. 9-13):
-// the evaluation index C_ij, the local order parameter phi_i, the threshold
-// C*, and the choice of the local leader l_i. Pure functions; no allocation.
+// the evaluation index C_ij, the threshold C*, and the choice of the local
+// leader l_i with the local order parameter phi_i. Pure functions; no allocation.
 
 #include <span>
 
@@ -20,11 +20,6 @@ Vec3 unit_or_zero(const Vec3& p);
 ///   minus_dot:     c1/r - c2 ui.uj
 double evaluation_index(double r, const Vec3& ui, const Vec3& uj, double c1, double c2, IndexForm form);
 
-/// Local order parameter phi_i of eq. (12) over the neighbours within R (3-D):
-/// |u_i + sum_j u_j| / (N_i + 1) with self included (A6), else |sum_j u_j| / (N_i + 1).
-double local_order(const Vec3& qi, const Vec3& pi, std::span<const NeighbourBroadcast> neighbours, double R,
-                   bool include_self);
-
 /// Threshold C* of eq. (11) (A5): exp(-alpha phi), exp(alpha phi) or exp(alpha (1 - phi)).
 double following_threshold(double phi, double alpha, ThresholdForm form);
 
@@ -33,7 +28,9 @@ struct LeaderChoice {
   int neighbour = -1;
   double index = 0.0;      ///< max C_ij over the candidates (0 without candidates)
   double threshold = 1.0;  ///< C*
-  double phi = 1.0;        ///< phi_i
+  /// phi_i, the local order of eq. (12) over the neighbours within R (3-D):
+  /// |u_i + sum_j u_j| / (N_i + 1) with self included (A6), else |sum_j u_j| / (N_i + 1)
+  double phi = 1.0;
   bool found() const { return neighbour >= 0; }
 };
 

@@ -27,16 +27,36 @@ TEST(EvaluationIndex, GrowsWithClosenessAndHeadingDifference) {
   EXPECT_GT(evaluation_index(1.0, e0, e0, 0.5, 2.0, IndexForm::norm), evaluation_index(4.0, e0, e0, 0.5, 2.0, IndexForm::norm));
 }
 
+/// phi_i of UAV 0 at the origin flying p, as choose_local_leader gives it.
+double local_order(const Vec3& p, const std::vector<NeighbourBroadcast>& n, bool include_self,
+                   bool evading_only = false) {
+  StarlingParams params;
+  params.local_order_includes_self = include_self;
+  SelfState self;
+  self.p = p;
+  return choose_local_leader(self, n, params, evading_only).phi;
+}
+
 TEST(LocalOrder, IncludesSelfAndIsOneWhenAligned) {
   const Vec3 p(5, 0, 0);
   std::vector<NeighbourBroadcast> n = {at(1, {3, 0, 0}, p), at(2, {0, 3, 0}, p)};
-  EXPECT_NEAR(local_order(Vec3::Zero(), p, n, 15.0, true), 1.0, 1e-12);
-  EXPECT_NEAR(local_order(Vec3::Zero(), p, n, 15.0, false), 2.0 / 3.0, 1e-12);
+  EXPECT_NEAR(local_order(p, n, true), 1.0, 1e-12);
+  EXPECT_NEAR(local_order(p, n, false), 2.0 / 3.0, 1e-12);
   // One neighbour opposite: self + it cancel.
   std::vector<NeighbourBroadcast> opposite = {at(1, {3, 0, 0}, -p)};
-  EXPECT_NEAR(local_order(Vec3::Zero(), p, opposite, 15.0, true), 0.0, 1e-12);
+  EXPECT_NEAR(local_order(p, opposite, true), 0.0, 1e-12);
   // Alone: phi = 1 with self included (>= 1 / (N + 1)).
-  EXPECT_NEAR(local_order(Vec3::Zero(), p, {}, 15.0, true), 1.0, 1e-12);
+  EXPECT_NEAR(local_order(p, {}, true), 1.0, 1e-12);
+}
+
+TEST(LocalOrder, CountsEveryNeighbourWithinROnlyWhateverTheCandidates) {
+  const Vec3 p(5, 0, 0);
+  // Beyond R = 15 m (3-D): not counted. Within it, counted even when only
+  // evaders may lead and none evades.
+  std::vector<NeighbourBroadcast> n = {at(1, {3, 0, 0}, -p), at(2, {0, 0, 15.5}, -p)};
+  EXPECT_NEAR(local_order(p, n, false), 1.0 / 2.0, 1e-12);
+  EXPECT_NEAR(local_order(p, n, false, true), 1.0 / 2.0, 1e-12);
+  EXPECT_NEAR(local_order(p, n, true, true), 0.0, 1e-12);
 }
 
 TEST(LocalLeader, SharplyTurnedNeighbourIsChosen) {
