@@ -39,10 +39,10 @@ double following_threshold(double phi, double alpha, ThresholdForm form) {
 
 LeaderChoice choose_local_leader(const SelfState& self, std::span<const NeighbourBroadcast> neighbours,
                                  const StarlingParams& p, bool evading_only) {
-  // One pass for phi_i (local_order's sum, in its order) and the index C_ij,
-  // so each neighbour's offset and unit velocity are computed once. The two
-  // range tests stay as they are in local_order and here (r^2 <= R^2, r <= R):
-  // they can disagree in the last bit.
+  // One pass for phi_i (12) and the index C_ij, so each neighbour's offset and
+  // unit velocity are computed once. phi_i's set is in_neighbour_set's
+  // (r^2 <= R^2) and the candidates' r <= R, as they were in two passes: the
+  // two tests can disagree in the last bit.
   LeaderChoice c;
   const Vec3 ui = unit_or_zero(self.p);
   Vec3 sum = p.local_order_includes_self ? ui : Vec3::Zero();

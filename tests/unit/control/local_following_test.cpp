@@ -27,7 +27,7 @@ TEST(EvaluationIndex, GrowsWithClosenessAndHeadingDifference) {
   EXPECT_GT(evaluation_index(1.0, e0, e0, 0.5, 2.0, IndexForm::norm), evaluation_index(4.0, e0, e0, 0.5, 2.0, IndexForm::norm));
 }
 
-/// phi_i of UAV 0 at the origin flying p, as choose_local_leader gives it.
+/// phi_i of a UAV at the origin flying p, as choose_local_leader gives it.
 double local_order(const Vec3& p, const std::vector<NeighbourBroadcast>& n, bool include_self,
                    bool evading_only = false) {
   StarlingParams params;
