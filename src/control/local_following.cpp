@@ -39,20 +39,18 @@ double following_threshold(double phi, double alpha, ThresholdForm form) {
 
 LeaderChoice choose_local_leader(const SelfState& self, std::span<const NeighbourBroadcast> neighbours,
                                  const StarlingParams& p, bool evading_only) {
-  // One pass for phi_i (12) and the index C_ij, so each neighbour's offset and
-  // unit velocity are computed once. phi_i's set is in_neighbour_set's
-  // (r^2 <= R^2) and the candidates' r <= R, as they were in two passes: the
-  // two tests can disagree in the last bit.
+  // One pass for phi_i (12) and the index C_ij, so each neighbour's unit
+  // velocity is computed once. phi_i's set is in_neighbour_set's (r^2 <= R^2)
+  // and the candidates' r <= R, as they were in two passes: the two tests can
+  // disagree in the last bit.
   LeaderChoice c;
   const Vec3 ui = unit_or_zero(self.p);
   Vec3 sum = p.local_order_includes_self ? ui : Vec3::Zero();
   int count = 0;
   for (std::size_t k = 0; k < neighbours.size(); ++k) {
     const NeighbourBroadcast& n = neighbours[k];
-    const Vec3 offset = n.q - self.q;
-    const double r2 = offset.squaredNorm();
-    const bool in_set = r2 <= p.R * p.R;
-    const double r = std::sqrt(r2);
+    const bool in_set = in_neighbour_set(self.q, n.q, p.R);
+    const double r = (n.q - self.q).norm();
     const bool candidate = !(evading_only && n.mode != Mode::evasion) && r <= p.R && r >= 1e-9;
     if (!in_set && !candidate) continue;
     const Vec3 uj = unit_or_zero(n.p);
