@@ -60,7 +60,8 @@ CircleEstimate estimate_circle(std::span<const Vec2> points, const Vec2& viewpoi
       b -= row * q.squaredNorm();
       spread = std::max(spread, q.norm());
     }
-    const Eigen::Vector3d x = A.ldlt().solve(b);
+    const Eigen::LDLT<Eigen::Matrix3d> ldlt = A.ldlt();
+    const Eigen::Vector3d x = ldlt.solve(b);
     const Vec2 c = mean - 0.5 * x.head<2>();
     const double r2 = 0.25 * x.head<2>().squaredNorm() - x.z();
     const double r = r2 > 0.0 ? std::sqrt(r2) : 0.0;
@@ -71,7 +72,13 @@ CircleEstimate estimate_circle(std::span<const Vec2> points, const Vec2& viewpoi
     bool accept = std::isfinite(r) && r > 0.0 && r < 20.0 * std::max(spread, 1e-9) && (viewpoint - c).norm() > r;
     for (std::size_t i = 0; accept && i < points.size(); ++i)
       accept = std::fabs((points[i] - c).norm() - r) <= fit_tolerance;
-    if (accept) return {c, r, true};
+    if (accept) {
+      // A hit moved by e along the radius moves its residual by 2 r e, so the
+      // (D, E, F) of the fit spread as (2 r)^2 A^-1 per unit variance, and the
+      // centre, mean - (D, E) / 2, as r^2 times A^-1's upper-left block.
+      const Eigen::Matrix3d inverse = ldlt.solve(Eigen::Matrix3d::Identity());
+      return {c, r, true, r2 * inverse.topLeftCorner<2, 2>()};
+    }
   }
   return from_extent(points, viewpoint, ray_spacing);
 }

@@ -31,6 +31,13 @@ TrackerParams TrackerParams::from(const SensorConfig& c) {
   // with range noise; the 5 cm floor also covers the tessellation.
   p.fit_sigma = 0.05 + c.range_noise + c.mesh_tolerance;
   p.memory = c.track_memory;
+  // The fixed sigma above counts the range noise once, whatever the arc; a few
+  // noisy hits on a short arc fit a centre that is off by far more, most of
+  // all along the bearing (a static cylinder 13.5 m away read 12 m/s under
+  // 3 cm of noise: TrackFitCovariance). With the fit's own covariance that
+  // part comes from where the hits lie, and the floor keeps the rest.
+  p.fit_floor = 0.05 + c.mesh_tolerance;
+  if (c.track_fit_covariance) p.fit_range_variance = c.range_noise * c.range_noise;
   return p;
 }
 
@@ -110,13 +117,18 @@ void Tracker::absorb(Track& track, const ClusterMeasurement& m, double t) const 
     return;
   }
   const double r2 = params_.fit_sigma * params_.fit_sigma;
+  Eigen::Matrix2d R = r2 * Eigen::Matrix2d::Identity();
+  if (params_.fit_range_variance > 0.0)
+    R = params_.fit_floor * params_.fit_floor * Eigen::Matrix2d::Identity() +
+        params_.fit_range_variance * m.circle.center_spread;
   if (!track.filtered) {
     track.filtered = true;
     track.x << m.circle.center, 0.0, 0.0;
-    track.P = Eigen::Vector4d(r2, r2, kInitialSpeedSigma * kInitialSpeedSigma, kInitialSpeedSigma * kInitialSpeedSigma)
-                  .asDiagonal();
+    track.P.setZero();
+    track.P.topLeftCorner<2, 2>() = R;
+    track.P.bottomRightCorner<2, 2>() = kInitialSpeedSigma * kInitialSpeedSigma * Eigen::Matrix2d::Identity();
   } else {
-    const Eigen::Matrix2d S = track.P.topLeftCorner<2, 2>() + r2 * Eigen::Matrix2d::Identity();
+    const Eigen::Matrix2d S = track.P.topLeftCorner<2, 2>() + R;
     const Eigen::Matrix<double, 4, 2> K = track.P.leftCols<2>() * S.inverse();
     track.x += K * (m.circle.center - track.x.head<2>());
     track.P -= K * track.P.topRows<2>();

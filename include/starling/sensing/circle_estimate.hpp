@@ -2,6 +2,7 @@
 // A circle from one cluster's horizontal hit points (docs/MODEL.md, Sensing):
 // the shape every obstacle estimate has.
 
+#include <Eigen/Core>
 #include <span>
 
 #include "starling/common/math.hpp"
@@ -12,6 +13,11 @@ struct CircleEstimate {
   Vec2 center = Vec2::Zero();
   double radius = 0.0;
   bool fitted = false;  ///< from the circle fit, not an angular-extent formula
+  /// m^2 per m^2 of range variance: the fitted centre's covariance when every
+  /// hit is off the circle by an independent error of unit variance (zero for
+  /// an extent circle). Few hits on a short arc place the centre poorly, most
+  /// of all along the bearing; hits all round place it to 2 / n.
+  Eigen::Matrix2d center_spread = Eigen::Matrix2d::Zero();
 };
 
 /// Algebraic (Kasa) least-squares fit with three or more hits, accepted when

@@ -46,6 +46,7 @@ struct SensorConfig {
   int delete_misses = 3;                ///< K: a reported track is dropped after K misses in view
   double track_accel_noise = 3.0;       ///< m/s^2, process noise of the constant-velocity Kalman filter
   double track_memory = 2.0;            ///< s, a track out of the field of view is kept this long
+  bool track_fit_covariance = true;     ///< a fitted centre is weighed by the fit's own covariance under the range noise (false: a fixed sigma)
   ChainShapes chains = ChainShapes::any;  ///< which wide unfitted clusters become chains of small circles
 
   void visit(ParamVisitor& v) {
@@ -68,6 +69,8 @@ struct SensorConfig {
     v.integer("delete_misses", delete_misses, Bound::between(1, 1000), "K, misses before a track is dropped");
     v.number("track_accel_noise", track_accel_noise, Bound::positive(), "m/s^2, tracker process noise");
     v.number("track_memory", track_memory, Bound::non_negative(), "s, how long a track out of view is kept");
+    v.flag("track_fit_covariance", track_fit_covariance,
+           "the tracker weighs a fitted centre by the fit's own covariance under the range noise, not by a fixed sigma");
     v.choice("chains", chains, kChainShapesNames,
              "any (default) or flat (only clusters on a polyline): which wide unfitted clusters become chains of small circles");
   }
