@@ -43,7 +43,7 @@ CircleEstimate from_extent(std::span<const Vec2> points, const Vec2& viewpoint, 
 }  // namespace
 
 CircleEstimate estimate_circle(std::span<const Vec2> points, const Vec2& viewpoint, double ray_spacing,
-                               double fit_tolerance) {
+                               double fit_tolerance, bool with_spread) {
   if (points.size() >= 3) {
     // Kasa fit: x^2 + y^2 + D x + E y + F = 0 in least squares, centred on the
     // mean for conditioning.
@@ -73,6 +73,7 @@ CircleEstimate estimate_circle(std::span<const Vec2> points, const Vec2& viewpoi
     for (std::size_t i = 0; accept && i < points.size(); ++i)
       accept = std::fabs((points[i] - c).norm() - r) <= fit_tolerance;
     if (accept) {
+      if (!with_spread) return {c, r, true};
       // A hit moved by e along the radius moves its residual by 2 r e, so the
       // (D, E, F) of the fit spread as (2 r)^2 A^-1 per unit variance, and the
       // centre, mean - (D, E) / 2, as r^2 times A^-1's upper-left block.

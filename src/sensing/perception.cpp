@@ -63,11 +63,12 @@ void gather_best_rings(const RayFan& fan, int clusters, PerceptionScratch& s) {
 /// breakpoint gap and split off; a cluster whose every point lies on another cluster's
 /// fitted circle is part of that obstacle and joins it (s.merged_into), and the host's
 /// vertical extent grows to hold the part's.
-void fit_and_merge(const RayFan& fan, int clusters, const Vec2& viewpoint, double tolerance, PerceptionScratch& s) {
+void fit_and_merge(const RayFan& fan, int clusters, const Vec2& viewpoint, double tolerance, bool with_spread,
+                   PerceptionScratch& s) {
   s.clusters.resize(static_cast<std::size_t>(clusters));
   for (int c = 0; c < clusters; ++c) {
     ClusterMeasurement& m = s.clusters[static_cast<std::size_t>(c)];
-    m.circle = estimate_circle(points_of(s, c), viewpoint, fan.azimuth_step(), tolerance);
+    m.circle = estimate_circle(points_of(s, c), viewpoint, fan.azimuth_step(), tolerance, with_spread);
     m.hits = static_cast<int>(points_of(s, c).size());
   }
   s.merged_into.assign(static_cast<std::size_t>(clusters), -1);
@@ -92,7 +93,7 @@ void fit_and_merge(const RayFan& fan, int clusters, const Vec2& viewpoint, doubl
     for (int d = 0; d < clusters; ++d)
       if (s.merged_into[static_cast<std::size_t>(d)] == c)
         s.merged_points.insert(s.merged_points.end(), points_of(s, d).begin(), points_of(s, d).end());
-    host.circle = estimate_circle(s.merged_points, viewpoint, fan.azimuth_step(), tolerance);
+    host.circle = estimate_circle(s.merged_points, viewpoint, fan.azimuth_step(), tolerance, with_spread);
     host.hits = static_cast<int>(s.merged_points.size());
   }
 }
@@ -191,7 +192,7 @@ void Perception::update(const RayFan& fan, const SensorReading& reading, Percept
                    s.extents);
 
   gather_best_rings(fan, clusters, s);
-  fit_and_merge(fan, clusters, view.origin, fit_tolerance_, s);
+  fit_and_merge(fan, clusters, view.origin, fit_tolerance_, config_.track_fit_covariance && config_.range_noise > 0.0, s);
   collect_measurements(clusters, view.origin, fit_tolerance_, config_.chains == ChainShapes::any, s);
   tracker_.update(view, s.measurements);
 }

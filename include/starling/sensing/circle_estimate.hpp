@@ -15,7 +15,7 @@ struct CircleEstimate {
   bool fitted = false;  ///< from the circle fit, not an angular-extent formula
   /// m^2 per m^2 of range variance: the fitted centre's covariance when every
   /// hit is off the circle by an independent error of unit variance (zero for
-  /// an extent circle). Few hits on a short arc place the centre poorly, most
+  /// an extent circle, and unless asked for). Few hits on a short arc place the centre poorly, most
   /// of all along the bearing; hits all round place it to 2 / n.
   Eigen::Matrix2d center_spread = Eigen::Matrix2d::Zero();
 };
@@ -27,8 +27,10 @@ struct CircleEstimate {
 /// obstacle seen from afar); with more (a shape that is not round: a wall, a
 /// corner, two obstacles merged), anchored at the nearest hit and wide
 /// enough to span every hit's bearing. `ray_spacing` is the azimuth step (rad).
+/// A fit's `center_spread` is computed only `with_spread` (it costs a solve
+/// per fit, and only a tracker under range noise reads it); else it is zero.
 CircleEstimate estimate_circle(std::span<const Vec2> points, const Vec2& viewpoint, double ray_spacing,
-                               double fit_tolerance);
+                               double fit_tolerance, bool with_spread = false);
 
 /// A circle that holds every point (unfitted): centred on their bounding box,
 /// through the farthest of them.

@@ -34,11 +34,13 @@ TEST(CircleFit, CentreSpreadIsTwoOverNForHitsAllRound) {
   const int n = 12;
   std::vector<Vec2> pts;
   for (int k = 0; k < n; ++k) pts.push_back(Vec2(3, 4) + 5.0 * Vec2(std::cos(2 * kPi * k / n), std::sin(2 * kPi * k / n)));
-  const CircleEstimate e = estimate_circle(pts, Vec2(50, 0), 0.1, 0.01);
+  const CircleEstimate e = estimate_circle(pts, Vec2(50, 0), 0.1, 0.01, true);
   ASSERT_TRUE(e.fitted);
   EXPECT_NEAR(e.center_spread(0, 0), 2.0 / n, 1e-9);
   EXPECT_NEAR(e.center_spread(1, 1), 2.0 / n, 1e-9);
   EXPECT_NEAR(e.center_spread(0, 1), 0.0, 1e-9);
+  // Not asked for, it is not computed (a solve per fit that only a tracker under range noise reads).
+  EXPECT_EQ(estimate_circle(pts, Vec2(50, 0), 0.1, 0.01).center_spread, Eigen::Matrix2d::Zero());
 }
 
 TEST(CircleFit, CentreSpreadMatchesTheScatterOfNoisyFits) {
@@ -47,13 +49,13 @@ TEST(CircleFit, CentreSpreadMatchesTheScatterOfNoisyFits) {
   // spread of the exact fit predicts.
   const Vec2 centre(15, 0);
   const double r = 10, half = 40.0 * kPi / 180.0, sigma = 0.03;
-  const CircleEstimate exact = estimate_circle(arc_hits(centre, r, half, 5, 0.0, 0), Vec2::Zero(), 0.17, 1.0);
+  const CircleEstimate exact = estimate_circle(arc_hits(centre, r, half, 5, 0.0, 0), Vec2::Zero(), 0.17, 1.0, true);
   ASSERT_TRUE(exact.fitted);
   const int trials = 4000;
   Eigen::Matrix2d scatter = Eigen::Matrix2d::Zero();
   for (int t = 0; t < trials; ++t) {
     const CircleEstimate e = estimate_circle(arc_hits(centre, r, half, 5, sigma, static_cast<std::uint64_t>(t + 1)),
-                                             Vec2::Zero(), 0.17, 1.0);
+                                             Vec2::Zero(), 0.17, 1.0, true);
     ASSERT_TRUE(e.fitted);
     const Vec2 d = e.center - centre;
     scatter += d * d.transpose() / trials;
@@ -66,7 +68,7 @@ TEST(CircleFit, CentreSpreadMatchesTheScatterOfNoisyFits) {
 }
 
 TEST(CircleFit, AnExtentCircleHasNoCentreSpread) {
-  const CircleEstimate e = estimate_circle(std::vector<Vec2>{{10, -0.5}, {10, 0.5}}, Vec2::Zero(), 0.17, 0.05);
+  const CircleEstimate e = estimate_circle(std::vector<Vec2>{{10, -0.5}, {10, 0.5}}, Vec2::Zero(), 0.17, 0.05, true);
   ASSERT_FALSE(e.fitted);
   EXPECT_EQ(e.center_spread, Eigen::Matrix2d::Zero());
 }
