@@ -192,7 +192,7 @@ void Perception::update(const RayFan& fan, const SensorReading& reading, Percept
                    s.extents);
 
   gather_best_rings(fan, clusters, s);
-  fit_and_merge(fan, clusters, view.origin, fit_tolerance_, config_.track_fit_covariance && config_.range_noise > 0.0, s);
+  fit_and_merge(fan, clusters, view.origin, fit_tolerance_, tracker_.reads_fit_spread(), s);
   collect_measurements(clusters, view.origin, fit_tolerance_, config_.chains == ChainShapes::any, s);
   tracker_.update(view, s.measurements);
 }

@@ -15,8 +15,9 @@ struct CircleEstimate {
   bool fitted = false;  ///< from the circle fit, not an angular-extent formula
   /// m^2 per m^2 of range variance: the fitted centre's covariance when every
   /// hit is off the circle by an independent error of unit variance (zero for
-  /// an extent circle, and unless asked for). Few hits on a short arc place the centre poorly, most
-  /// of all along the bearing; hits all round place it to 2 / n.
+  /// an extent circle, and unless asked for). Few hits on a short arc place
+  /// the centre poorly, most of all along the bearing; hits all round place it
+  /// to 2 / n.
   Eigen::Matrix2d center_spread = Eigen::Matrix2d::Zero();
 };
 

@@ -80,6 +80,9 @@ class Tracker {
   void reported_at(double t, std::vector<ObstacleEstimate>& out) const;
 
   const TrackerCounts& counts() const { return counts_; }
+  /// Whether absorbing a fitted circle reads its center_spread (only then
+  /// need the fit compute it).
+  bool reads_fit_spread() const { return params_.fit_range_variance > 0.0; }
   std::size_t track_count() const { return tracks_.size(); }
   /// Calls v(name, field) for what changes between updates (the simulation's
   /// State hash); parameters and the scratch of one update are left out.
