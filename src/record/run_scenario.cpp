@@ -66,7 +66,8 @@ nlohmann::ordered_json make_summary(const Scenario& s, const Simulation& sim, co
                      {"returns", per.returns},
                      {"dropped_returns", per.dropped_returns},
                      {"tracks_confirmed", per.tracks_confirmed},
-                     {"tracks_dropped", per.tracks_dropped}};
+                     {"tracks_dropped", per.tracks_dropped},
+                     {"track_manoeuvres", per.track_manoeuvres}};
   j["conditions"] = std::string(kConditionsNames[static_cast<std::size_t>(s.conditions)]);
   const RadioTotals radio = sim.radio_totals();
   j["radio"] = {{"broadcasts", radio.broadcasts},

@@ -31,6 +31,7 @@ TrackerParams TrackerParams::from(const SensorConfig& c) {
   // with range noise; the 5 cm floor also covers the tessellation.
   p.fit_sigma = 0.05 + c.range_noise + c.mesh_tolerance;
   p.memory = c.track_memory;
+  p.manoeuvre_sigma = c.track_manoeuvre_sigma;
   // The fixed sigma above counts the range noise once, whatever the arc; a few
   // noisy hits on a short arc fit a centre that is off by far more, most of
   // all along the bearing (a static cylinder 13.5 m away read 12 m/s under
@@ -57,6 +58,10 @@ constexpr double kFaceTurnCos = 0.8660254037844387;
 /// link's centroid lies on the face, but near a corner or a face's end its
 /// hits may include the next face's.
 constexpr double kFaceSlack = 0.1;
+
+/// Velocity sigma added at a filter restart, m/s: a manoeuvre may change the
+/// velocity by as much as an obstacle's speed.
+constexpr double kManoeuvreSpeedSigma = kInitialSpeedSigma;
 
 /// Readings among the last n (n <= 32) in which the track was associated.
 int hits_in_last(std::uint32_t history, int n) {
@@ -102,7 +107,18 @@ void Tracker::predict(Track& track, double t) const {
   track.time = t;
 }
 
-void Tracker::absorb(Track& track, const ClusterMeasurement& m, double t) const {
+bool Tracker::manoeuvred(double squared_mahalanobis) {
+  // The first fit beyond the gate restarts: waiting for a second one in a row
+  // (against outliers) cost static_and_dynamic's safe profile 100 -> 92
+  // zone-free seeds in ideal conditions and 70 -> 48 under the realistic
+  // preset (docs/MODEL.md, Tracking).
+  const double gate = params_.manoeuvre_sigma;
+  if (gate <= 0.0 || squared_mahalanobis <= gate * gate) return false;
+  ++counts_.manoeuvres;
+  return true;
+}
+
+void Tracker::absorb(Track& track, const ClusterMeasurement& m, double t) {
   track.hits = m.hits;
   track.last_seen = t;
   std::copy_backward(track.extents.begin(), track.extents.end() - 1, track.extents.end());
@@ -129,10 +145,24 @@ void Tracker::absorb(Track& track, const ClusterMeasurement& m, double t) const 
     track.P.bottomRightCorner<2, 2>() = kInitialSpeedSigma * kInitialSpeedSigma * Eigen::Matrix2d::Identity();
   } else {
     const Eigen::Matrix2d S = track.P.topLeftCorner<2, 2>() + R;
-    const Eigen::Matrix<double, 4, 2> K = track.P.leftCols<2>() * S.inverse();
-    track.x += K * (m.circle.center - track.x.head<2>());
-    track.P -= K * track.P.topRows<2>();
-    track.P = 0.5 * (track.P + track.P.transpose());  // keep it symmetric against round-off
+    const Eigen::Vector2d innovation = m.circle.center - track.x.head<2>();
+    if (params_.manoeuvre_sigma > 0.0 && manoeuvred(innovation.dot(S.ldlt().solve(innovation)))) {
+      // A constant-velocity filter would take the step for noise and follow
+      // a reversal over about half a second: start again at the measurement,
+      // the velocity kept but loose, so the next fit measures the new one.
+      // A centre that jumped (a cluster that split) is not read as motion:
+      // the restart moves the position, not the velocity.
+      track.x.head<2>() = m.circle.center;
+      track.P.topLeftCorner<2, 2>() = R;
+      track.P.topRightCorner<2, 2>().setZero();
+      track.P.bottomLeftCorner<2, 2>().setZero();
+      track.P.bottomRightCorner<2, 2>() += kManoeuvreSpeedSigma * kManoeuvreSpeedSigma * Eigen::Matrix2d::Identity();
+    } else {
+      const Eigen::Matrix<double, 4, 2> K = track.P.leftCols<2>() * S.inverse();
+      track.x += K * innovation;
+      track.P -= K * track.P.topRows<2>();
+      track.P = 0.5 * (track.P + track.P.transpose());  // keep it symmetric against round-off
+    }
   }
   ++track.fits;
   track.fitted_radius += (m.circle.radius - track.fitted_radius) / std::min(track.fits, 10);
@@ -141,7 +171,7 @@ void Tracker::absorb(Track& track, const ClusterMeasurement& m, double t) const 
   track.shape_from_fit = true;
 }
 
-void Tracker::absorb_face(Track& track, const ClusterMeasurement& m) const {
+void Tracker::absorb_face(Track& track, const ClusterMeasurement& m) {
   // A link's centroid lies on its face wherever along the face the link
   // falls, so its offset along the face normal moves only if the face does
   // (not as the viewpoint slides along a static wall): a 1-D filter of that
@@ -155,6 +185,11 @@ void Tracker::absorb_face(Track& track, const ClusterMeasurement& m) const {
     return;
   }
   const double innovation = track.face_normal.dot(m.circle.center) - track.f(0);
+  if (manoeuvred(innovation * innovation / (track.Pf(0, 0) + r2))) {
+    track.f(0) += innovation;
+    track.Pf = Eigen::Vector2d(r2, track.Pf(1, 1) + kManoeuvreSpeedSigma * kManoeuvreSpeedSigma).asDiagonal();
+    return;
+  }
   const Eigen::Vector2d K = track.Pf.col(0) / (track.Pf(0, 0) + r2);
   track.f += K * innovation;
   track.Pf -= K * track.Pf.row(0);

@@ -13,6 +13,7 @@ PerceptionTotals Simulation::perception_totals() const {
     total.dropped_returns += state_.sensed[i].dropped_returns;
     total.tracks_confirmed += state_.perception[i].counts().confirmed;
     total.tracks_dropped += state_.perception[i].counts().dropped;
+    total.track_manoeuvres += state_.perception[i].counts().manoeuvres;
   }
   return total;
 }

@@ -80,6 +80,7 @@ class Hasher {
   void add(const ReadingDelay& d) { d.visit_state(*this); }
   void add(const PerceptionTotals& t) {
     add(t.readings), add(t.returns), add(t.dropped_returns), add(t.tracks_confirmed), add(t.tracks_dropped);
+    add(t.track_manoeuvres);
   }
   void add(const ControllerMemory& m) { add(m.rotation.entries()); }
   void add(const NeighbourBroadcast& b) { add(b.id), add(b.q), add(b.p), add(b.mode); }

@@ -47,6 +47,7 @@ struct SensorConfig {
   double track_accel_noise = 3.0;       ///< m/s^2, process noise of the constant-velocity Kalman filter
   double track_memory = 2.0;            ///< s, a track out of the field of view is kept this long
   bool track_fit_covariance = true;     ///< a fitted centre is weighed by the fit's own covariance under the range noise (false: a fixed sigma)
+  double track_manoeuvre_sigma = 0.0;   ///< a measurement this many sigma off the prediction restarts the filter there (0: never)
   ChainShapes chains = ChainShapes::any;  ///< which wide unfitted clusters become chains of small circles
 
   void visit(ParamVisitor& v) {
@@ -71,6 +72,9 @@ struct SensorConfig {
     v.number("track_memory", track_memory, Bound::non_negative(), "s, how long a track out of view is kept");
     v.flag("track_fit_covariance", track_fit_covariance,
            "the tracker weighs a fitted centre by the fit's own covariance under the range noise, not by a fixed sigma");
+    v.number("track_manoeuvre_sigma", track_manoeuvre_sigma, Bound::non_negative(),
+             "Mahalanobis distance of a measurement from the prediction beyond which the obstacle is taken to have "
+             "manoeuvred and the filter restarts at the measurement; 0 = never");
     v.choice("chains", chains, kChainShapesNames,
              "any (default) or flat (only clusters on a polyline): which wide unfitted clusters become chains of small circles");
   }

@@ -35,6 +35,7 @@ struct ClusterMeasurement {
 struct TrackerCounts {
   std::int64_t confirmed = 0;  ///< tracks that reached M of N
   std::int64_t dropped = 0;    ///< reported tracks that were deleted
+  std::int64_t manoeuvres = 0; ///< filter restarts on a measurement beyond manoeuvre_sigma
 };
 
 /// Where a reading was taken from and what it could see.
@@ -61,6 +62,9 @@ struct TrackerParams {
   double fit_range_variance = 0.0;
   double fit_floor = 0.05;    ///< m, what the range noise does not explain: the tessellation, the fit's bias
   double memory = 2.0;        ///< s
+  /// A measurement whose Mahalanobis distance from the predicted one exceeds
+  /// this restarts the filter at it, the velocity kept as a loose prior (0: never).
+  double manoeuvre_sigma = 0.0;
   static TrackerParams from(const SensorConfig& c);
 };
 
@@ -91,6 +95,7 @@ class Tracker {
     v("next_id", next_id_);
     v("confirmed", counts_.confirmed);
     v("dropped", counts_.dropped);
+    v("manoeuvres", counts_.manoeuvres);
     v("tracks", tracks_.size());
     for (const Track& t : tracks_) {
       v("id", t.id), v("time", t.time), v("x", t.x), v("P", t.P), v("filtered", t.filtered);
@@ -145,8 +150,10 @@ class Tracker {
   };
 
   void predict(Track& track, double t) const;
-  void absorb(Track& track, const ClusterMeasurement& m, double t) const;
-  void absorb_face(Track& track, const ClusterMeasurement& m) const;
+  void absorb(Track& track, const ClusterMeasurement& m, double t);
+  void absorb_face(Track& track, const ClusterMeasurement& m);
+  /// Whether an innovation this far from the prediction is a manoeuvre (and counts it).
+  bool manoeuvred(double squared_mahalanobis);
   bool expired(const Track& track, const SensorView& view) const;
 
   TrackerParams params_;

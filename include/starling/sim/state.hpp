@@ -29,6 +29,7 @@ struct PerceptionTotals {
   std::int64_t dropped_returns = 0;   ///< rays that struck a surface but were lost to dropout
   std::int64_t tracks_confirmed = 0;  ///< tracks reported after M of N
   std::int64_t tracks_dropped = 0;    ///< reported tracks deleted (K misses, out of range or memory)
+  std::int64_t track_manoeuvres = 0;  ///< filter restarts on a measurement beyond sensor.track_manoeuvre_sigma
 };
 
 /// UAV faults applied so far (summary.json, "faults").
