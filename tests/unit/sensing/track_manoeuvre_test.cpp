@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <vector>
 
 #include "starling/sensing/tracker.hpp"
 #include "support/sensing_rig.hpp"
@@ -46,7 +47,8 @@ TEST(TrackManoeuvre, AReversalIsFollowedWithinATenthOfASecond) {
   const auto plain = velocity_errors_after_a_reversal(with_gate(0), &without);
   ASSERT_EQ(gated.size(), 5u);
   ASSERT_EQ(plain.size(), 5u);
-  // Reading 41 lies beyond the gate and restarts the filter, 42 measures the new velocity.
+  // Reading 41 lies beyond the gate and restarts the filter, 42 measures the
+  // new velocity (to about 1 m/s), and from 44 it is within 1 m/s.
   EXPECT_LT(gated[3], 1.0) << "reading 44";
   EXPECT_LT(gated[4], 1.0) << "reading 45";
   EXPECT_EQ(restarts, 1);
