@@ -144,9 +144,9 @@ void Tracker::absorb(Track& track, const ClusterMeasurement& m, double t) {
     track.P.topLeftCorner<2, 2>() = R;
     track.P.bottomRightCorner<2, 2>() = kInitialSpeedSigma * kInitialSpeedSigma * Eigen::Matrix2d::Identity();
   } else {
-    const Eigen::Matrix2d S = track.P.topLeftCorner<2, 2>() + R;
+    const Eigen::Matrix2d S_inverse = (track.P.topLeftCorner<2, 2>() + R).inverse();
     const Eigen::Vector2d innovation = m.circle.center - track.x.head<2>();
-    if (params_.manoeuvre_sigma > 0.0 && manoeuvred(innovation.dot(S.ldlt().solve(innovation)))) {
+    if (manoeuvred(innovation.dot(S_inverse * innovation))) {
       // A constant-velocity filter would take the step for noise and follow
       // a reversal over about half a second: start again at the measurement,
       // the velocity kept but loose, so the next fit measures the new one.
@@ -158,7 +158,7 @@ void Tracker::absorb(Track& track, const ClusterMeasurement& m, double t) {
       track.P.bottomLeftCorner<2, 2>().setZero();
       track.P.bottomRightCorner<2, 2>() += kManoeuvreSpeedSigma * kManoeuvreSpeedSigma * Eigen::Matrix2d::Identity();
     } else {
-      const Eigen::Matrix<double, 4, 2> K = track.P.leftCols<2>() * S.inverse();
+      const Eigen::Matrix<double, 4, 2> K = track.P.leftCols<2>() * S_inverse;
       track.x += K * innovation;
       track.P -= K * track.P.topRows<2>();
       track.P = 0.5 * (track.P + track.P.transpose());  // keep it symmetric against round-off
