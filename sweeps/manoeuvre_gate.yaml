@@ -8,6 +8,9 @@ controllers: [starling]
 seeds: 100
 set:
   controller.profile: safe
+  # Measured before the safe profile's latch gave way (c_r_latch_max_turn_deg: 45,
+  # docs/MODEL.md, "The safe profile"): the latch as it was.
+  controller.c_r_latch_max_turn_deg: 180
 grid:
   conditions: [ideal, realistic]
   sensor.track_manoeuvre_sigma: [0, 4]

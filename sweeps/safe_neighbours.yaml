@@ -11,6 +11,11 @@ controllers: [starling]
 seeds: 20
 set:
   controller.profile: safe
+  # Measured with the safe profile and trackers as they were before the
+  # manoeuvre restart and the latch's give-way (docs/RESULTS.md).
+  controller.c_r_latch_max_turn_deg: 180
+  controller.safety_filter_motion: swept
+  sensor.track_manoeuvre_sigma: 0
 grid:
   conditions: [ideal, realistic]
   controller.safety_filter_neighbours: [false, true]

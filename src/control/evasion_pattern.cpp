@@ -91,7 +91,12 @@ EvasionOutcome evasion_pattern(const StarlingParams& p, const PredictionSettings
     out.near = out.near || c.in_range;
     if (!c.predicted) continue;
     const int fresh = rotation_direction(p.c_r_policy, c.delta);
-    const int c_r = latch ? latch->resolve(o.track_id, fresh) : fresh;
+    // The latch is against chattering at delta ~ 0. Once the tested velocity
+    // has swung far to one side (a threat that reversed), the latched tangent
+    // on the other side would turn it round, and the nearest one is taken.
+    const bool keep = p.c_r_latch_max_turn_deg >= 180.0 ||
+                      c.half_angle + std::fabs(c.delta) <= p.c_r_latch_max_turn_deg * kPi / 180.0;
+    const int c_r = latch ? latch->resolve(o.track_id, fresh, keep) : fresh;
     const double gap = (o.center - position).norm() - o.radius;  // to the estimated surface
     // Strictly smaller: obstacles are sorted by track id, so the smallest id wins ties.
     if (out.obstacle < 0 || gap < best_gap) {

@@ -20,6 +20,7 @@ void StarlingParams::apply_profile(std::string_view profile) {
   evasion_direction = EvasionDirection::toward;
   c_r_policy = RotationPolicy::nearest;
   window_margin_deg = 0.0;
+  c_r_latch_max_turn_deg = 180.0;
   zone_reference = ZoneReference::surface;
   interaction = Interaction::metric;
   topological_neighbours = 7;
@@ -52,12 +53,16 @@ void StarlingParams::apply_profile(std::string_view profile) {
       // turn to the tangent is commanded at the vehicle's turn limit, and
       // the flock's pull is that of the 7 nearest, not of everyone in range,
       // what lies well above or below is not evaded, and the safety filter
-      // keeps every command one that can be undone.
+      // keeps every command one that can be undone, allowing for a threat
+      // that turns back; a latched rotation gives way before it would turn
+      // the UAV round.
       evasion_priority = true;
       c5 = 6.0;
       interaction = Interaction::topological;
       vertical_extent = true;
+      c_r_latch_max_turn_deg = 45.0;
       safety_filter.enabled = true;
+      safety_filter.motion = FilterMotion::reversing;
     }
   }
 }
@@ -96,6 +101,9 @@ void StarlingParams::visit(ParamVisitor& v) {
   v.choice("c_r_policy", c_r_policy, kRotationPolicyNames,
            "A9: rotation direction: nearest tangent, or always clockwise / counter-clockwise");
   v.flag("c_r_latch", c_r_latch, "A9: keep c_r per (UAV, obstacle) while that obstacle stays predicted");
+  v.number("c_r_latch_max_turn_deg", c_r_latch_max_turn_deg, Bound::between(0, 180),
+           "deg, a latched c_r is kept only while its tangent turns the tested velocity by at most this; beyond, the "
+           "nearest tangent is taken and latched (180: always kept)");
   v.choice("geometry", geometry, kPredictionGeometryNames,
            "A14: G1 scope (predict within the virtual zone, cone tangent to the obstacle) or G2 "
            "virtual_zone (predict while sensed, cone tangent to the virtual zone)");

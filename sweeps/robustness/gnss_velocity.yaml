@@ -11,5 +11,6 @@ grid:
   gnss.velocity_noise: [0, 0.05, 0.1, 0.2, 0.5, 1]
 # Panels of the figures: the degradation curves of docs/ROBUSTNESS.md.
 plots: [safety.min, contacts.obstacle_contact_steps, min_uav_distance.min, contacts.uav_contact_steps, order.mean, final.tracking_error]
-# The study was made with chains of flat clusters only (docs/ROBUSTNESS.md, "Perception").
-set: {sensor.chains: flat}
+# The study was made with chains of flat clusters only (docs/ROBUSTNESS.md, "Perception")
+# and trackers without the manoeuvre restart (docs/MODEL.md, Sensing, "Manoeuvres").
+set: {sensor.chains: flat, sensor.track_manoeuvre_sigma: 0}

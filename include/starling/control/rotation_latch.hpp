@@ -13,8 +13,9 @@ namespace starling {
 class RotationLatch {
  public:
   /// The latched c_r of `track_id` if it was predicted at the previous
-  /// decision, else `fresh`; either way it is kept for the next decision.
-  int resolve(int track_id, int fresh);
+  /// decision and `keep` allows it, else `fresh`; either way the result is
+  /// kept for the next decision.
+  int resolve(int track_id, int fresh, bool keep = true);
   /// Ends a decision: obstacles not resolved in it are forgotten.
   void commit();
   void clear() { current_.clear(), next_.clear(); }

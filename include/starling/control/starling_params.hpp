@@ -110,6 +110,7 @@ struct StarlingParams final : ControllerParams {
   EvasionDirection evasion_direction = EvasionDirection::toward;
   RotationPolicy c_r_policy = RotationPolicy::nearest;
   bool c_r_latch = true;                      ///< A9: keep c_r per obstacle while it stays predicted
+  double c_r_latch_max_turn_deg = 180.0;      ///< deg, a latched c_r whose tangent turns the tested velocity further gives way
   PredictionGeometry geometry = PredictionGeometry::virtual_zone;
   PredictionVelocity prediction = PredictionVelocity::relative_velocity;
   InsidePolicy inside_policy = InsidePolicy::escape;

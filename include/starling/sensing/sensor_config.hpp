@@ -47,7 +47,7 @@ struct SensorConfig {
   double track_accel_noise = 3.0;       ///< m/s^2, process noise of the constant-velocity Kalman filter
   double track_memory = 2.0;            ///< s, a track out of the field of view is kept this long
   bool track_fit_covariance = true;     ///< a fitted centre is weighed by the fit's own covariance under the range noise (false: a fixed sigma)
-  double track_manoeuvre_sigma = 0.0;   ///< a measurement this many sigma off the prediction restarts the filter there (0: never)
+  double track_manoeuvre_sigma = 4.0;   ///< a measurement this many sigma off the prediction restarts the filter there (0: never)
   ChainShapes chains = ChainShapes::any;  ///< which wide unfitted clusters become chains of small circles
 
   void visit(ParamVisitor& v) {

@@ -160,6 +160,40 @@ TEST(Rotation, LatchedPerObstacleWhilePredicted) {
   EXPECT_EQ(evasion_pattern(p, settings(p), self, obstacles, &latch).c_r, -1);
 }
 
+TEST(Rotation, ALatchThatWouldTurnTheRelativeVelocityRoundGivesWay) {
+  // Inside the virtual zone (escape: half-angle 90 deg) beside a threat 13.6 m
+  // to the south that overtakes at 15 m/s: the relative velocity points west,
+  // and the latch takes the western tangent (c_r = -1).
+  StarlingParams p = profile("safe");
+  SelfState self;
+  self.p = Vec3(12, -1, 0);
+  std::vector<ObstacleEstimate> obstacles = {cylinder(7, {0, -13.6}, 10.0, {15, 0})};
+  RotationLatch latch;
+  ASSERT_EQ(evasion_pattern(p, settings(p), self, obstacles, &latch).c_r, -1);
+  // The threat reverses: the relative velocity (27, -1) now points east. The
+  // latched tangent would turn it by 178 deg, the UAV round into the threat's
+  // path; beyond c_r_latch_max_turn_deg the nearest tangent is taken.
+  obstacles[0].velocity = Vec2(-15, 0);
+  p.c_r_latch_max_turn_deg = 135;
+  RotationLatch kept = latch;
+  const EvasionOutcome released = evasion_pattern(p, settings(p), self, obstacles, &latch);
+  EXPECT_EQ(released.c_r, 1);
+  EXPECT_NEAR(released.theta, 0.0, 1e-12);  // east, the way the relative velocity points
+  EXPECT_EQ(evasion_pattern(p, settings(p), self, obstacles, &latch).c_r, 1) << "and that one is latched";
+  p.c_r_latch_max_turn_deg = 180;  // always kept
+  EXPECT_EQ(evasion_pattern(p, settings(p), self, obstacles, &kept).c_r, -1);
+  // Against chattering it still holds: a heading that crosses the centre line
+  // of a static cylinder ahead turns its velocity by 54 deg the latched way.
+  p.c_r_latch_max_turn_deg = 135;
+  std::vector<ObstacleEstimate> ahead = {cylinder(4, {20, 0})};
+  RotationLatch crossing;
+  self.q = Vec3::Zero();
+  self.p = Vec3(8 * std::cos(5 * kDeg), 8 * std::sin(5 * kDeg), 0);
+  ASSERT_EQ(evasion_pattern(p, settings(p), self, ahead, &crossing).c_r, 1);
+  self.p.y() = -self.p.y();
+  EXPECT_EQ(evasion_pattern(p, settings(p), self, ahead, &crossing).c_r, 1);
+}
+
 TEST(EvasionForce, FormsAndDirection) {
   StarlingParams p = profile("literal");  // unit, c5 = 1
   const Vec3 unit = evasion_force(p, 0.5 * kPi, Vec2(8, 0), Vec2(8, 0));

@@ -142,7 +142,7 @@ TEST(StarlingController, EvasionSwitchesNavigationOffAndIsRecorded) {
   EXPECT_NEAR((t.f_neg - Vec3(-30, 0, 0)).norm(), 0.0, 1e-12);  // -c6 (q - q_L)
 }
 
-TEST(StarlingProfiles, SafeIsCalibratedWithEvasionPriorityTheTurnGainTopologyVerticalExtentAndTheFilter) {
+TEST(StarlingProfiles, SafeIsCalibratedWithEvasionPriorityTheTurnGainTopologyVerticalExtentTheLatchAndTheFilter) {
   StarlingParams calibrated, safe;
   safe.apply_profile("safe");
   EXPECT_TRUE(safe.evasion_priority);
@@ -154,12 +154,16 @@ TEST(StarlingProfiles, SafeIsCalibratedWithEvasionPriorityTheTurnGainTopologyVer
   EXPECT_FALSE(calibrated.safety_filter.enabled);
   EXPECT_TRUE(safe.vertical_extent);
   EXPECT_FALSE(calibrated.vertical_extent);
+  EXPECT_DOUBLE_EQ(safe.c_r_latch_max_turn_deg, 45.0);
+  EXPECT_DOUBLE_EQ(calibrated.c_r_latch_max_turn_deg, 180.0);
+  EXPECT_EQ(safe.safety_filter.motion, FilterMotion::reversing);
   // Nothing else differs: compare every key through a scenario's resolved YAML.
   const char* base = "duration: 1\nleader: {start: [0, 0, 0], velocity: [6, 6, 4]}\n";
   const Scenario a = parse_scenario(std::string(base) + "controller: {type: starling}\n", "a");
   const Scenario b = parse_scenario(
       std::string(base) + "controller: {type: starling, profile: safe, evasion_priority: false, c5: 2, interaction: metric, "
-                  "vertical_extent: false, safety_filter: false}\n",
+                  "vertical_extent: false, c_r_latch_max_turn_deg: 180, safety_filter: false, "
+                  "safety_filter_motion: swept}\n",
       "a");
   std::string ya = scenario_to_yaml(a), yb = scenario_to_yaml(b);
   yb.replace(yb.find("profile: safe"), 13, "profile: calibrated");
