@@ -15,6 +15,7 @@ PredictionSettings PredictionSettings::from(const StarlingParams& p, double sens
   s.R_d = p.R_d;
   s.sensor_range = sensor_range;
   s.margin = p.window_margin_deg * kPi / 180.0;
+  if (p.c_r_latch_max_turn_deg < 180.0) s.latch_max_turn = p.c_r_latch_max_turn_deg * kPi / 180.0;
   return s;
 }
 
@@ -94,8 +95,7 @@ EvasionOutcome evasion_pattern(const StarlingParams& p, const PredictionSettings
     // The latch is against chattering at delta ~ 0. Once the tested velocity
     // has swung far to one side (a threat that reversed), the latched tangent
     // on the other side would turn it round, and the nearest one is taken.
-    const bool keep = p.c_r_latch_max_turn_deg >= 180.0 ||
-                      c.half_angle + std::fabs(c.delta) <= p.c_r_latch_max_turn_deg * kPi / 180.0;
+    const bool keep = c.half_angle + std::fabs(c.delta) <= s.latch_max_turn;
     const int c_r = latch ? latch->resolve(o.track_id, fresh, keep) : fresh;
     const double gap = (o.center - position).norm() - o.radius;  // to the estimated surface
     // Strictly smaller: obstacles are sorted by track id, so the smallest id wins ties.

@@ -6,6 +6,7 @@
 // obstacle is treated as a vertical cylinder of its estimated cross-section
 // (A13), so only horizontal quantities enter.
 
+#include <limits>
 #include <span>
 
 #include "starling/control/controller.hpp"
@@ -24,6 +25,9 @@ struct PredictionSettings {
   double R_d = 15.0;           ///< m, virtual zone radius about the centre (centre)
   double sensor_range = 15.0;  ///< m, G2 detection range to the estimated surface
   double margin = 0.0;         ///< rad, added to the cone half-angle
+  /// rad, c_r_latch_max_turn_deg: a latched c_r whose tangent turns the
+  /// tested velocity further gives way (infinite at 180 deg: always kept).
+  double latch_max_turn = std::numeric_limits<double>::infinity();
 
   static PredictionSettings from(const StarlingParams& p, double sensor_range);
   /// Radius (m) of the virtual zone of an obstacle of estimated radius r.

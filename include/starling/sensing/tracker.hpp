@@ -64,7 +64,7 @@ struct TrackerParams {
   double memory = 2.0;        ///< s
   /// A measurement whose Mahalanobis distance from the predicted one exceeds
   /// this restarts the filter at it, the velocity kept as a loose prior (0: never).
-  double manoeuvre_sigma = 0.0;
+  double manoeuvre_sigma = 4.0;
   static TrackerParams from(const SensorConfig& c);
 };
 
