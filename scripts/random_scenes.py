@@ -10,11 +10,13 @@
 
 `generate` writes scene_NNN.yaml (docs/SCENARIOS.md), a catalogue scenes.csv (one row per
 scene: what was drawn, the leader-path checks below, and whether a moving obstacle ever passes
-through another one, `moving_crosses_obstacle`) and five sweep files: the starling
+through another one, `moving_crosses_obstacle`) and six sweep files: the starling
 safe profile with the plain baseline, the calibrated profile, the baseline with the safety
 filter (docs/MODEL.md, "The safety filter"; its runs are a sweep directory named `filtered`), and
 the safe profile and the filtered baseline again with `sensor.chains: flat` (docs/MODEL.md,
-Sensing, "Walls and buildings"; directories `safe_flat` and `filtered_flat`). Each scene
+Sensing, "Walls and buildings"; directories `safe_flat` and `filtered_flat`), and the safe profile
+over the circle fits' two model-error settings, `sensor.fit_min_hits` and `sensor.track_fit_hit_sigma`
+(`sweep_fit_model.yaml`; docs/MODEL.md, Sensing, Tracking, "Manoeuvres"). Each scene
 draws, from its own seeded stream:
   - a swarm of 10-200 UAVs (log-uniform), its initial box grown with the cube root of the count;
   - a leader path: straight, turning (constant turn rate), climbing, or an expression path
@@ -446,8 +448,14 @@ def generate(args):
     (out / "sweep_safe_flat.yaml").write_text(head + "controllers: [starling]\nset:\n  controller.profile: safe\n" + flat)
     (out / "sweep_filtered_flat.yaml").write_text(
         head + "controllers: [olfati_saber]\nset:\n  controller.safety_filter: true\n" + flat)
+    # The circle fits' model error (docs/MODEL.md, Sensing, Tracking, "Manoeuvres"): a fourth hit
+    # to test roundness, a per-hit error floor in the fit covariance. Measured before the overhang
+    # split (Sensing, "Overhangs"), which it keeps off: its corner 3, 0 was sweep_safe's then.
+    (out / "sweep_fit_model.yaml").write_text(
+        head + "controllers: [starling]\nset:\n  controller.profile: safe\n  sensor.split_overhangs: false\n"
+        "grid:\n  sensor.fit_min_hits: [3, 4]\n  sensor.track_fit_hit_sigma: [0, 0.05]\n")
     print(f"{args.count} scenes in {out}; catalogue {out / 'scenes.csv'}; sweeps sweep_safe.yaml, sweep_calibrated.yaml, "
-          "sweep_filtered.yaml, sweep_safe_flat.yaml, sweep_filtered_flat.yaml")
+          "sweep_filtered.yaml, sweep_safe_flat.yaml, sweep_filtered_flat.yaml, sweep_fit_model.yaml")
 
 
 def report(args):

@@ -43,8 +43,8 @@ CircleEstimate from_extent(std::span<const Vec2> points, const Vec2& viewpoint, 
 }  // namespace
 
 CircleEstimate estimate_circle(std::span<const Vec2> points, const Vec2& viewpoint, double ray_spacing,
-                               double fit_tolerance, bool with_spread) {
-  if (points.size() >= 3) {
+                               double fit_tolerance, bool with_spread, int min_hits) {
+  if (points.size() >= static_cast<std::size_t>(std::max(3, min_hits))) {
     // Kasa fit: x^2 + y^2 + D x + E y + F = 0 in least squares, centred on the
     // mean for conditioning.
     Vec2 mean = Vec2::Zero();

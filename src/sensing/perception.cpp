@@ -64,11 +64,11 @@ void gather_best_rings(const RayFan& fan, int clusters, PerceptionScratch& s) {
 /// fitted circle is part of that obstacle and joins it (s.merged_into), and the host's
 /// vertical extent grows to hold the part's.
 void fit_and_merge(const RayFan& fan, int clusters, const Vec2& viewpoint, double tolerance, bool with_spread,
-                   PerceptionScratch& s) {
+                   int min_hits, PerceptionScratch& s) {
   s.clusters.resize(static_cast<std::size_t>(clusters));
   for (int c = 0; c < clusters; ++c) {
     ClusterMeasurement& m = s.clusters[static_cast<std::size_t>(c)];
-    m.circle = estimate_circle(points_of(s, c), viewpoint, fan.azimuth_step(), tolerance, with_spread);
+    m.circle = estimate_circle(points_of(s, c), viewpoint, fan.azimuth_step(), tolerance, with_spread, min_hits);
     m.hits = static_cast<int>(points_of(s, c).size());
   }
   s.merged_into.assign(static_cast<std::size_t>(clusters), -1);
@@ -93,7 +93,7 @@ void fit_and_merge(const RayFan& fan, int clusters, const Vec2& viewpoint, doubl
     for (int d = 0; d < clusters; ++d)
       if (s.merged_into[static_cast<std::size_t>(d)] == c)
         s.merged_points.insert(s.merged_points.end(), points_of(s, d).begin(), points_of(s, d).end());
-    host.circle = estimate_circle(s.merged_points, viewpoint, fan.azimuth_step(), tolerance, with_spread);
+    host.circle = estimate_circle(s.merged_points, viewpoint, fan.azimuth_step(), tolerance, with_spread, min_hits);
     host.hits = static_cast<int>(s.merged_points.size());
   }
 }
@@ -187,12 +187,15 @@ void Perception::update(const RayFan& fan, const SensorReading& reading, Percept
   s.points.resize(n);
   for (std::size_t r = 0; r < n; ++r)
     if (std::isfinite(ranges[r])) s.points[r] = reading.origin + ranges[r] * fan.direction(r, cp, sp);
-  const int clusters = segment_scan(fan, ranges, s.points, segmentation_, s.labels);
+  int clusters = segment_scan(fan, ranges, s.points, segmentation_, s.labels);
+  if (config_.split_overhangs)
+    clusters = split_overhangs(fan, ranges, s.points, reading.origin, segmentation_, clusters, s.labels, s.best_tilt,
+                               s.overhang);
   vertical_extents(fan, ranges, s.points, s.labels, clusters, reading.origin, config_.range, fit_tolerance_,
                    s.extents);
 
   gather_best_rings(fan, clusters, s);
-  fit_and_merge(fan, clusters, view.origin, fit_tolerance_, tracker_.reads_fit_spread(), s);
+  fit_and_merge(fan, clusters, view.origin, fit_tolerance_, tracker_.reads_fit_spread(), config_.fit_min_hits, s);
   collect_measurements(clusters, view.origin, fit_tolerance_, config_.chains == ChainShapes::any, s);
   tracker_.update(view, s.measurements);
 }

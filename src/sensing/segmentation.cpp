@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace starling {
 
@@ -65,6 +66,94 @@ int segment_scan(const RayFan& fan, std::span<const double> ranges, std::span<co
     else if (label == i) label = clusters++;
     else label = labels[static_cast<std::size_t>(label)];
   }
+  return clusters;
+}
+
+int split_overhangs(const RayFan& fan, std::span<const double> ranges, std::span<const Vec3> points,
+                    const Vec3& origin, const SegmentationParams& params, int clusters, std::vector<int>& labels,
+                    std::vector<double>& tilt, std::vector<int>& columns_of) {  // columns_of: `scratch`
+  const int columns = fan.columns(), rings = fan.rings();
+  if (rings < 2 || clusters == 0) return clusters;
+  const auto& rays = fan.rays();
+  const std::size_t n = fan.size();
+  const auto k = static_cast<std::size_t>(clusters);
+  tilt.assign(k, kPi);
+  for (std::size_t r = 0; r < n; ++r)
+    if (labels[r] >= 0) {
+      double& best = tilt[static_cast<std::size_t>(labels[r])];
+      best = std::min(best, std::fabs(rays[r].elevation));
+    }
+  const Vec2 here = horizontal(origin);
+  auto reach = [&](std::size_t r) { return (horizontal(points[r]) - here).norm(); };
+  auto level_ring = [&](std::size_t r, int label) { return std::fabs(rays[r].elevation) == tilt[static_cast<std::size_t>(label)]; };
+  // The cluster's cross-section nearest level in column c: its nearest such hit (infinite: none).
+  auto level = [&](int label, int c) {
+    double nearest = std::numeric_limits<double>::infinity();
+    if (c < 0 || c >= columns) return nearest;
+    for (int ring = 0; ring < rings; ++ring) {
+      const auto o = static_cast<std::size_t>(ring * columns + c);
+      if (labels[o] == label && level_ring(o, label)) nearest = std::min(nearest, reach(o));
+    }
+    return nearest;
+  };
+  const double in_column = params.fixed_gap + 3.0 * params.range_noise;
+  const BreakpointGap across(params, fan.azimuth_step());
+  const bool wraps = fan.wraps() && columns > 1;
+  // Whether ray r (column c) lies under or over the cluster instead of on its cross-section.
+  auto overhangs = [&](std::size_t r, int c, int label) {
+    const double d = reach(r);
+    const double here_level = level(label, c);
+    if (std::isfinite(here_level)) return d < here_level - in_column;
+    // No level hit here: a lost return (dropout), or a column that passes
+    // beneath. A surface that reaches down to the level ring would be hit on
+    // the far side of level in this column at the same distance, or on the
+    // level ring of the next columns within the gap that joins neighbouring
+    // hits; whichever cluster those hits fell in (a lost return can cut one).
+    for (int ring = 0; ring < rings; ++ring) {
+      const auto o = static_cast<std::size_t>(ring * columns + c);
+      if (std::isfinite(ranges[o]) && rays[o].elevation * rays[r].elevation < 0.0 &&
+          std::fabs(reach(o) - d) <= in_column)
+        return false;
+    }
+    const double best = tilt[static_cast<std::size_t>(label)];
+    for (int next : {c > 0 ? c - 1 : (wraps ? columns - 1 : -1), c + 1 < columns ? c + 1 : (wraps ? 0 : -1)}) {
+      if (next < 0) continue;
+      for (int ring = 0; ring < rings; ++ring) {
+        const auto o = static_cast<std::size_t>(ring * columns + next);
+        if (std::isfinite(ranges[o]) && std::fabs(rays[o].elevation) == best &&
+            std::fabs(reach(o) - d) <= across(d, reach(o)))
+          return false;
+      }
+    }
+    return true;
+  };
+  // An overhang spans kMinColumns columns: a lost level return at a cluster's
+  // edge leaves one column without support, never several (measured: with 3 %
+  // dropout and no overhang in the scene, one or two columns split off in
+  // some readings of every run).
+  constexpr int kMinColumns = 3;
+  columns_of.assign(2 * k, 0);  // per cluster: columns with overhang hits, and 1 + the last such column
+  for (int c = 0; c < columns; ++c)
+    for (int ring = 0; ring < rings; ++ring) {
+      const auto r = static_cast<std::size_t>(ring * columns + c);
+      const int label = labels[r];
+      if (label < 0 || level_ring(r, label) || !overhangs(r, c, label)) continue;
+      int& last = columns_of[k + static_cast<std::size_t>(label)];
+      if (last != c + 1) ++columns_of[static_cast<std::size_t>(label)], last = c + 1;
+    }
+  const int found = clusters;
+  std::vector<int>::iterator split = columns_of.begin() + static_cast<std::ptrdiff_t>(k);  // reused: per cluster, its overhang's label
+  std::fill(split, columns_of.end(), -1);
+  for (int c = 0; c < columns; ++c)
+    for (int ring = 0; ring < rings; ++ring) {
+      const auto r = static_cast<std::size_t>(ring * columns + c);
+      const int label = labels[r];
+      if (label < 0 || label >= found || columns_of[static_cast<std::size_t>(label)] < kMinColumns) continue;
+      if (level_ring(r, label) || !overhangs(r, c, label)) continue;
+      int& into = split[label];
+      if (into < 0) into = clusters++;
+      labels[r] = into;
+    }
   return clusters;
 }
 

@@ -38,7 +38,10 @@ TrackerParams TrackerParams::from(const SensorConfig& c) {
   // 3 cm of noise: TrackFitCovariance). With the fit's own covariance that
   // part comes from where the hits lie, and the floor keeps the rest.
   p.fit_floor = 0.05 + c.mesh_tolerance;
-  if (c.track_fit_covariance) p.fit_range_variance = c.range_noise * c.range_noise;
+  if (c.track_fit_covariance) {
+    const double hit_sigma = std::max(c.range_noise, c.track_fit_hit_sigma);
+    p.fit_range_variance = hit_sigma * hit_sigma;
+  }
   return p;
 }
 

@@ -21,7 +21,7 @@ struct CircleEstimate {
   Eigen::Matrix2d center_spread = Eigen::Matrix2d::Zero();
 };
 
-/// Algebraic (Kasa) least-squares fit with three or more hits, accepted when
+/// Algebraic (Kasa) least-squares fit with `min_hits` (at least three) or more hits, accepted when
 /// the hits lie on the circle within `fit_tolerance` (m) and the fit is well
 /// conditioned. Otherwise an angular-extent circle seen from `viewpoint`:
 /// with one or two hits, centred on the middle of their bearings (a round
@@ -30,8 +30,10 @@ struct CircleEstimate {
 /// enough to span every hit's bearing. `ray_spacing` is the azimuth step (rad).
 /// A fit's `center_spread` is computed only `with_spread` (it costs a solve
 /// per fit, and only a tracker under range noise reads it); else it is zero.
+/// Three hits always lie on some circle: only a fourth tests that the
+/// obstacle is round (`sensor.fit_min_hits`).
 CircleEstimate estimate_circle(std::span<const Vec2> points, const Vec2& viewpoint, double ray_spacing,
-                               double fit_tolerance, bool with_spread = false);
+                               double fit_tolerance, bool with_spread = false, int min_hits = 3);
 
 /// A circle that holds every point (unfitted): centred on their bounding box,
 /// through the farthest of them.

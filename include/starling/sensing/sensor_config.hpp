@@ -41,12 +41,15 @@ struct SensorConfig {
   // Perception: segmentation and tracking (docs/MODEL.md, Sensing).
   double cluster_gap = 0.5;             ///< m, fixed part of the gap that separates clusters
   double cluster_incidence_deg = 45;    ///< deg, shallowest surface incidence kept in one cluster (adaptive part)
+  bool split_overhangs = true;          ///< a cluster's hits nearer than its level cross-section become an obstacle of their own
+  int fit_min_hits = 3;                 ///< fewest hits of a cluster's level ring fitted with a circle (else an extent circle)
   int confirm_hits = 2;                 ///< M: a track is reported after hits in M ...
   int confirm_window = 3;               ///< ... of the last N readings
   int delete_misses = 3;                ///< K: a reported track is dropped after K misses in view
   double track_accel_noise = 3.0;       ///< m/s^2, process noise of the constant-velocity Kalman filter
   double track_memory = 2.0;            ///< s, a track out of the field of view is kept this long
   bool track_fit_covariance = true;     ///< a fitted centre is weighed by the fit's own covariance under the range noise (false: a fixed sigma)
+  double track_fit_hit_sigma = 0.0;     ///< m, with track_fit_covariance: the per-hit error that covariance assumes at least (a fit's model error)
   double track_manoeuvre_sigma = 4.0;   ///< a measurement this many sigma off the prediction restarts the filter there (0: never)
   ChainShapes chains = ChainShapes::any;  ///< which wide unfitted clusters become chains of small circles
 
@@ -65,6 +68,11 @@ struct SensorConfig {
     v.number("cluster_gap", cluster_gap, Bound::non_negative(), "m, fixed part of the segmentation gap");
     v.number("cluster_incidence_deg", cluster_incidence_deg, Bound{0.0, 90.0, true, false},
              "deg, shallowest incidence kept in one cluster");
+    v.flag("split_overhangs", split_overhangs,
+           "a cluster's hits that lie nearer the sensor than its cross-section nearest level, in their column, "
+           "become an obstacle of their own (an overhang, a box above a wall's edge), not part of that cross-section");
+    v.integer("fit_min_hits", fit_min_hits, Bound::between(3, 3600),
+              "fewest hits of a cluster for a circle fit (three always lie on a circle; a fourth tests roundness)");
     v.integer("confirm_hits", confirm_hits, Bound::between(1, 32), "M of the M-of-N track confirmation");
     v.integer("confirm_window", confirm_window, Bound::between(1, 32), "N of the M-of-N track confirmation");
     v.integer("delete_misses", delete_misses, Bound::between(1, 1000), "K, misses before a track is dropped");
@@ -72,6 +80,9 @@ struct SensorConfig {
     v.number("track_memory", track_memory, Bound::non_negative(), "s, how long a track out of view is kept");
     v.flag("track_fit_covariance", track_fit_covariance,
            "the tracker weighs a fitted centre by the fit's own covariance under the range noise, not by a fixed sigma");
+    v.number("track_fit_hit_sigma", track_fit_hit_sigma, Bound::between(0.0, 1.0),
+             "m, with track_fit_covariance: the per-hit error the fit's covariance assumes at least, for the part of a "
+             "fit's error the range noise does not explain (an obstacle that is not round); 0 = the range noise alone");
     v.number("track_manoeuvre_sigma", track_manoeuvre_sigma, Bound::non_negative(),
              "Mahalanobis distance of a measurement from the prediction beyond which the obstacle is taken to have "
              "manoeuvred and the filter restarts at the measurement; 0 = never");

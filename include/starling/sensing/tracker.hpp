@@ -56,9 +56,10 @@ struct TrackerParams {
   int confirm_hits = 2, confirm_window = 3, delete_misses = 3;
   double accel_noise = 3.0;   ///< m/s^2
   double fit_sigma = 0.05;    ///< m, standard deviation of a fitted centre (and, + 0.1 m, of a face's offset)
-  /// With `sensor.track_fit_covariance`: m^2, the range noise's variance, by
-  /// which a fitted circle's centre_spread is scaled and added to
-  /// fit_floor^2 to give the centre's covariance instead (zero: fit_sigma).
+  /// With `sensor.track_fit_covariance`: m^2, the per-hit variance (the range
+  /// noise's, or track_fit_hit_sigma^2 if larger) by which a fitted circle's
+  /// centre_spread is scaled and added to fit_floor^2 to give the centre's
+  /// covariance instead (zero: fit_sigma).
   double fit_range_variance = 0.0;
   double fit_floor = 0.05;    ///< m, what the range noise does not explain: the tessellation, the fit's bias
   double memory = 2.0;        ///< s

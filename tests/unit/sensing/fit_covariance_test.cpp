@@ -73,6 +73,49 @@ TEST(CircleFit, AnExtentCircleHasNoCentreSpread) {
   EXPECT_EQ(e.center_spread, Eigen::Matrix2d::Zero());
 }
 
+TEST(CircleFit, ThreeHitsAlwaysFitAFourthTestsRoundness) {
+  // A box corner toward the viewpoint: three hits on two faces lie on some
+  // circle exactly, so they pass any tolerance; with fit_min_hits 4 they get
+  // an extent circle instead, while four hits on a real circle still fit.
+  const std::vector<Vec2> corner{{10, -2}, {9, 0}, {10, 2}};
+  EXPECT_TRUE(estimate_circle(corner, Vec2::Zero(), 0.17, 0.05).fitted);
+  EXPECT_FALSE(estimate_circle(corner, Vec2::Zero(), 0.17, 0.05, false, 4).fitted);
+  const std::vector<Vec2> arc = arc_hits(Vec2(15, 0), 5, 0.8, 4, 0.0, 0);
+  const CircleEstimate e = estimate_circle(arc, Vec2::Zero(), 0.17, 0.05, false, 4);
+  ASSERT_TRUE(e.fitted);
+  EXPECT_NEAR((e.center - Vec2(15, 0)).norm(), 0.0, 1e-9);
+  EXPECT_NEAR(e.radius, 5.0, 1e-9);
+}
+
+/// The track of a cylinder crossing in front of a UAV at 5 m/s, after 20 readings.
+std::vector<ObstacleEstimate> crossing_track(const SensorConfig& cfg) {
+  ObstacleSpec o = test::tall_cylinder(12, -2, 4);
+  o.motion.type = MotionType::constant_velocity;
+  o.motion.velocity = {0, 5, 0};
+  test::SensingRig rig({o}, cfg);
+  std::vector<ObstacleEstimate> est;
+  for (int k = 0; k < 20; ++k) est = rig.sense(Vec3(0, 0, 0), 0.0, 0.025 * k, static_cast<std::uint64_t>(k));
+  return est;
+}
+
+TEST(TrackFitCovariance, AHitSigmaFloorActsOnlyWhereItExceedsTheRangeNoise) {
+  SensorConfig exact, floored;
+  floored.track_fit_hit_sigma = 0.05;
+  const auto a = crossing_track(exact), b = crossing_track(floored);
+  ASSERT_EQ(a.size(), 1u);
+  ASSERT_EQ(b.size(), 1u);
+  EXPECT_NE(a[0].velocity, b[0].velocity);  // exact hits: the floor weighs the fits
+  SensorConfig noisy = exact;
+  noisy.range_noise = 0.08;
+  SensorConfig noisy_floored = noisy;
+  noisy_floored.track_fit_hit_sigma = 0.05;  // below the noise: the same filter, to the bit
+  const auto c = crossing_track(noisy), d = crossing_track(noisy_floored);
+  ASSERT_EQ(c.size(), 1u);
+  ASSERT_EQ(d.size(), 1u);
+  EXPECT_EQ(c[0].center, d[0].center);
+  EXPECT_EQ(c[0].velocity, d[0].velocity);
+}
+
 /// RMS of the reported speed of a static cylinder seen at the edge of the
 /// range through range noise, over readings 10-200.
 double rms_speed_of_a_static_cylinder(bool fit_covariance) {
@@ -105,13 +148,7 @@ TEST(TrackFitCovariance, WithoutRangeNoiseTheTrackIsTheSame) {
   auto track = [](bool fit_covariance) {
     SensorConfig cfg;
     cfg.track_fit_covariance = fit_covariance;
-    ObstacleSpec o = test::tall_cylinder(12, -2, 4);
-    o.motion.type = MotionType::constant_velocity;
-    o.motion.velocity = {0, 5, 0};
-    test::SensingRig rig({o}, cfg);
-    std::vector<ObstacleEstimate> est;
-    for (int k = 0; k < 20; ++k) est = rig.sense(Vec3(0, 0, 0), 0.0, 0.025 * k, static_cast<std::uint64_t>(k));
-    return est;
+    return crossing_track(cfg);
   };
   const auto a = track(false), b = track(true);
   ASSERT_EQ(a.size(), 1u);

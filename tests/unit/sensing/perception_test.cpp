@@ -283,6 +283,31 @@ TEST(Perception, AUavUnderABoxSeesItsUndersideOverhead) {
   }
 }
 
+TEST(Perception, ABoxAboveAWallsEdgeIsSeenApartFromTheWall) {
+  // Generated scene_009 at t = 43.4 s: a UAV 5 m south of a building's face
+  // (y = 116.8) and 2 m below a smaller box (bottom 132 m) that juts 10 m south of
+  // that face, 0.5 m from it. The box's underside hits join the face's in one
+  // cluster, whose shape comes from its level ring: without the overhang split
+  // the box is nowhere among the estimates, and the UAV climbed into it.
+  const std::vector<ObstacleSpec> scene = {test::box({239.84, 128.19, 133.61}, {29.02, 22.76, 29.82}),
+                                           test::box({256.2, 111.59, 136.38}, {8.01, 10.06, 8.77})};
+  const Vec3 uav(249.2, 112.0, 130.24);
+  for (bool split : {false, true}) {
+    SensorConfig config;
+    config.split_overhangs = split;
+    test::SensingRig rig(scene, config);
+    rig.sense(uav, 44.0 * kPi / 180.0, 0.0, 0);
+    const auto& est = rig.sense(uav, 44.0 * kPi / 180.0, 0.025, 1);
+    int overhead = 0;  // estimates of the box: bounded below near its underside, over its footprint
+    for (const ObstacleEstimate& e : est)
+      if (e.bottom > 128.0 && e.bottom <= 132.0 + 0.05 && e.center.x() > 250.0 && e.center.y() < 117.0) ++overhead;
+    if (split)
+      EXPECT_GE(overhead, 1) << "the box is seen";
+    else
+      EXPECT_EQ(overhead, 0) << "the box is lost in the wall's cluster (the model without the split)";
+  }
+}
+
 /// A wall 200 m long along x at y = 7 (face at y = 6) moving at (vx, vy), seen by a UAV
 /// flying along it at 10 m/s from x = -20; the links reported after `seconds`.
 std::vector<ObstacleEstimate> moving_wall_links(double vx, double vy, double seconds, const SensorConfig& cfg) {
