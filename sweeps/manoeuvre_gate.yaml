@@ -9,8 +9,10 @@ seeds: 100
 set:
   controller.profile: safe
   # Measured before the safe profile's latch gave way (c_r_latch_max_turn_deg: 45,
-  # docs/MODEL.md, "The safe profile"): the latch as it was.
+  # docs/MODEL.md, "The safe profile"): the latch as it was; and before the
+  # overhang split (Sensing, "Overhangs").
   controller.c_r_latch_max_turn_deg: 180
+  sensor.split_overhangs: false
 grid:
   conditions: [ideal, realistic]
   sensor.track_manoeuvre_sigma: [0, 4]

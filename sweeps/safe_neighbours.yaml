@@ -12,10 +12,12 @@ seeds: 20
 set:
   controller.profile: safe
   # Measured with the safe profile and trackers as they were before the
-  # manoeuvre restart and the latch's give-way (docs/RESULTS.md).
+  # manoeuvre restart and the latch's give-way (docs/RESULTS.md), and
+  # before the overhang split (docs/MODEL.md, Sensing, "Overhangs").
   controller.c_r_latch_max_turn_deg: 180
   controller.safety_filter_motion: swept
   sensor.track_manoeuvre_sigma: 0
+  sensor.split_overhangs: false
 grid:
   conditions: [ideal, realistic]
   controller.safety_filter_neighbours: [false, true]

@@ -12,5 +12,6 @@ grid:
 # Panels of the figures: the degradation curves of docs/ROBUSTNESS.md.
 plots: [safety.min, contacts.obstacle_contact_steps, min_uav_distance.min, contacts.uav_contact_steps, order.mean, final.tracking_error]
 # The study was made with chains of flat clusters only (docs/ROBUSTNESS.md, "Perception")
-# and trackers without the manoeuvre restart (docs/MODEL.md, Sensing, "Manoeuvres").
-set: {sensor.chains: flat, sensor.track_manoeuvre_sigma: 0}
+# trackers without the manoeuvre restart (docs/MODEL.md, Sensing, "Manoeuvres") and
+# clusters without the overhang split (Sensing, "Overhangs").
+set: {sensor.chains: flat, sensor.track_manoeuvre_sigma: 0, sensor.split_overhangs: false}

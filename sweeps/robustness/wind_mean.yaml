@@ -9,6 +9,6 @@ controllers: [starling, olfati_saber]
 seeds: 30
 grid:
   wind.mean.0: [0, 1.5, 3, 6, 10]
-set: {wind.mean: [0, 0, 0], sensor.chains: flat, sensor.track_manoeuvre_sigma: 0}  # chains, gate: docs/ROBUSTNESS.md
+set: {wind.mean: [0, 0, 0], sensor.chains: flat, sensor.track_manoeuvre_sigma: 0, sensor.split_overhangs: false}  # chains, gate, overhangs: docs/ROBUSTNESS.md
 # Panels of the figures: the degradation curves of docs/ROBUSTNESS.md.
 plots: [safety.min, contacts.obstacle_contact_steps, min_uav_distance.min, contacts.uav_contact_steps, order.mean, final.tracking_error]
