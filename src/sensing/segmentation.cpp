@@ -71,7 +71,7 @@ int segment_scan(const RayFan& fan, std::span<const double> ranges, std::span<co
 
 int split_overhangs(const RayFan& fan, std::span<const double> ranges, std::span<const Vec3> points,
                     const Vec3& origin, const SegmentationParams& params, int clusters, std::vector<int>& labels,
-                    std::vector<double>& tilt, std::vector<int>& columns_of) {  // columns_of: `scratch`
+                    std::vector<double>& tilt, std::vector<int>& scratch) {
   const int columns = fan.columns(), rings = fan.rings();
   if (rings < 2 || clusters == 0) return clusters;
   const auto& rays = fan.rays();
@@ -85,7 +85,9 @@ int split_overhangs(const RayFan& fan, std::span<const double> ranges, std::span
     }
   const Vec2 here = horizontal(origin);
   auto reach = [&](std::size_t r) { return (horizontal(points[r]) - here).norm(); };
-  auto level_ring = [&](std::size_t r, int label) { return std::fabs(rays[r].elevation) == tilt[static_cast<std::size_t>(label)]; };
+  auto level_ring = [&](std::size_t r, int label) {
+    return std::fabs(rays[r].elevation) == tilt[static_cast<std::size_t>(label)];
+  };
   // The cluster's cross-section nearest level in column c: its nearest such hit (infinite: none).
   auto level = [&](int label, int c) {
     double nearest = std::numeric_limits<double>::infinity();
@@ -127,12 +129,14 @@ int split_overhangs(const RayFan& fan, std::span<const double> ranges, std::span
     }
     return true;
   };
-  // An overhang spans kMinColumns columns: a lost level return at a cluster's
-  // edge leaves one column without support, never several (measured: with 3 %
-  // dropout and no overhang in the scene, one or two columns split off in
-  // some readings of every run).
+  // An overhang spans kMinColumns columns or more: lost level returns leave a
+  // column or two without support now and then, three at once almost never
+  // (measured under 3 % dropout: docs/MODEL.md, Sensing, "Overhangs").
   constexpr int kMinColumns = 3;
-  columns_of.assign(2 * k, 0);  // per cluster: columns with overhang hits, and 1 + the last such column
+  // Per cluster: the columns with overhang hits, and 1 + the last such column;
+  // then, reusing the second half, the label of its overhang.
+  std::vector<int>& columns_of = scratch;
+  columns_of.assign(2 * k, 0);
   for (int c = 0; c < columns; ++c)
     for (int ring = 0; ring < rings; ++ring) {
       const auto r = static_cast<std::size_t>(ring * columns + c);
@@ -142,7 +146,7 @@ int split_overhangs(const RayFan& fan, std::span<const double> ranges, std::span
       if (last != c + 1) ++columns_of[static_cast<std::size_t>(label)], last = c + 1;
     }
   const int found = clusters;
-  std::vector<int>::iterator split = columns_of.begin() + static_cast<std::ptrdiff_t>(k);  // reused: per cluster, its overhang's label
+  const auto split = columns_of.begin() + static_cast<std::ptrdiff_t>(k);
   std::fill(split, columns_of.end(), -1);
   for (int c = 0; c < columns; ++c)
     for (int ring = 0; ring < rings; ++ring) {
