@@ -45,10 +45,11 @@ int segment_scan(const RayFan& fan, std::span<const double> ranges, std::span<co
 /// vanish into it. Its hits are those nearer the sensor, horizontally, than
 /// the cluster's nearest-level hit in their column by more than fixed_gap +
 /// 3 range_noise; in a column with none (a lost return, or a column that
-/// passes beneath), than those of the next columns by more than the gap that
-/// joins neighbouring hits, and than a hit on the far side of level in their
-/// column at the same distance. Only an overhang that spans three columns or
-/// more is split off. `tilt` and `scratch` are scratch (per cluster).
+/// passes beneath), those with no hit of any cluster within that gap of their
+/// distance on the far side of level in the column, nor a nearest-level hit
+/// of the next columns within the gap that joins neighbouring hits. Only an
+/// overhang that spans three columns or more is split off. `tilt` and
+/// `scratch` are scratch (per cluster).
 int split_overhangs(const RayFan& fan, std::span<const double> ranges, std::span<const Vec3> points,
                     const Vec3& origin, const SegmentationParams& params, int clusters, std::vector<int>& labels,
                     std::vector<double>& tilt, std::vector<int>& scratch);
