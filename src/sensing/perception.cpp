@@ -189,8 +189,7 @@ void Perception::update(const RayFan& fan, const SensorReading& reading, Percept
     if (std::isfinite(ranges[r])) s.points[r] = reading.origin + ranges[r] * fan.direction(r, cp, sp);
   int clusters = segment_scan(fan, ranges, s.points, segmentation_, s.labels);
   if (config_.split_overhangs)
-    clusters = split_overhangs(fan, ranges, s.points, reading.origin, segmentation_, clusters, s.labels, s.best_tilt,
-                               s.overhang);
+    clusters = split_overhangs(fan, ranges, s.points, reading.origin, segmentation_, clusters, s.labels, s.overhang);
   vertical_extents(fan, ranges, s.points, s.labels, clusters, reading.origin, config_.range, fit_tolerance_,
                    s.extents);
 

@@ -71,30 +71,32 @@ int segment_scan(const RayFan& fan, std::span<const double> ranges, std::span<co
 
 int split_overhangs(const RayFan& fan, std::span<const double> ranges, std::span<const Vec3> points,
                     const Vec3& origin, const SegmentationParams& params, int clusters, std::vector<int>& labels,
-                    std::vector<double>& tilt, std::vector<int>& scratch) {
+                    OverhangScratch& scratch) {
   const int columns = fan.columns(), rings = fan.rings();
   if (rings < 2 || clusters == 0) return clusters;
   const auto& rays = fan.rays();
   const std::size_t n = fan.size();
   const auto k = static_cast<std::size_t>(clusters);
+  std::vector<double>& tilt = scratch.tilt;
+  std::vector<double>& reach = scratch.reach;
   tilt.assign(k, kPi);
+  reach.assign(n, 0.0);
+  const Vec2 here = horizontal(origin);
   for (std::size_t r = 0; r < n; ++r)
     if (labels[r] >= 0) {
       double& best = tilt[static_cast<std::size_t>(labels[r])];
       best = std::min(best, std::fabs(rays[r].elevation));
+      reach[r] = (horizontal(points[r]) - here).norm();
     }
-  const Vec2 here = horizontal(origin);
-  auto reach = [&](std::size_t r) { return (horizontal(points[r]) - here).norm(); };
   auto level_ring = [&](std::size_t r, int label) {
     return std::fabs(rays[r].elevation) == tilt[static_cast<std::size_t>(label)];
   };
   // The cluster's cross-section nearest level in column c: its nearest such hit (infinite: none).
   auto level = [&](int label, int c) {
     double nearest = std::numeric_limits<double>::infinity();
-    if (c < 0 || c >= columns) return nearest;
     for (int ring = 0; ring < rings; ++ring) {
       const auto o = static_cast<std::size_t>(ring * columns + c);
-      if (labels[o] == label && level_ring(o, label)) nearest = std::min(nearest, reach(o));
+      if (labels[o] == label && level_ring(o, label)) nearest = std::min(nearest, reach[o]);
     }
     return nearest;
   };
@@ -103,7 +105,7 @@ int split_overhangs(const RayFan& fan, std::span<const double> ranges, std::span
   const bool wraps = fan.wraps() && columns > 1;
   // Whether ray r (column c) lies under or over the cluster instead of on its cross-section.
   auto overhangs = [&](std::size_t r, int c, int label) {
-    const double d = reach(r);
+    const double d = reach[r];
     const double here_level = level(label, c);
     if (std::isfinite(here_level)) return d < here_level - in_column;
     // No level hit here: a lost return (dropout), or a column that passes
@@ -113,8 +115,7 @@ int split_overhangs(const RayFan& fan, std::span<const double> ranges, std::span
     // hits; whichever cluster those hits fell in (a lost return can cut one).
     for (int ring = 0; ring < rings; ++ring) {
       const auto o = static_cast<std::size_t>(ring * columns + c);
-      if (std::isfinite(ranges[o]) && rays[o].elevation * rays[r].elevation < 0.0 &&
-          std::fabs(reach(o) - d) <= in_column)
+      if (std::isfinite(ranges[o]) && rays[o].elevation * rays[r].elevation < 0.0 && std::fabs(reach[o] - d) <= in_column)
         return false;
     }
     const double best = tilt[static_cast<std::size_t>(label)];
@@ -123,7 +124,7 @@ int split_overhangs(const RayFan& fan, std::span<const double> ranges, std::span
       for (int ring = 0; ring < rings; ++ring) {
         const auto o = static_cast<std::size_t>(ring * columns + next);
         if (std::isfinite(ranges[o]) && std::fabs(rays[o].elevation) == best &&
-            std::fabs(reach(o) - d) <= across(d, reach(o)))
+            std::fabs(reach[o] - d) <= across(d, reach[o]))
           return false;
       }
     }
@@ -135,26 +136,30 @@ int split_overhangs(const RayFan& fan, std::span<const double> ranges, std::span
   constexpr int kMinColumns = 3;
   // Per cluster: the columns with overhang hits, and 1 + the last such column;
   // then, reusing the second half, the label of its overhang.
-  std::vector<int>& columns_of = scratch;
+  std::vector<int>& columns_of = scratch.columns;
   columns_of.assign(2 * k, 0);
+  std::vector<std::uint8_t>& marked = scratch.marked;
+  marked.assign(n, 0);
+  bool any = false;
   for (int c = 0; c < columns; ++c)
     for (int ring = 0; ring < rings; ++ring) {
       const auto r = static_cast<std::size_t>(ring * columns + c);
       const int label = labels[r];
       if (label < 0 || level_ring(r, label) || !overhangs(r, c, label)) continue;
+      marked[r] = 1;
+      any = true;
       int& last = columns_of[k + static_cast<std::size_t>(label)];
       if (last != c + 1) ++columns_of[static_cast<std::size_t>(label)], last = c + 1;
     }
-  const int found = clusters;
+  if (!any) return clusters;
   const auto split = columns_of.begin() + static_cast<std::ptrdiff_t>(k);
   std::fill(split, columns_of.end(), -1);
+  // In column order, so the new labels ascend with each overhang's first column.
   for (int c = 0; c < columns; ++c)
     for (int ring = 0; ring < rings; ++ring) {
       const auto r = static_cast<std::size_t>(ring * columns + c);
-      const int label = labels[r];
-      if (label < 0 || label >= found || columns_of[static_cast<std::size_t>(label)] < kMinColumns) continue;
-      if (level_ring(r, label) || !overhangs(r, c, label)) continue;
-      int& into = split[label];
+      if (!marked[r] || columns_of[static_cast<std::size_t>(labels[r])] < kMinColumns) continue;
+      int& into = split[labels[r]];
       if (into < 0) into = clusters++;
       labels[r] = into;
     }

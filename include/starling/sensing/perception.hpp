@@ -25,7 +25,7 @@ struct PerceptionScratch {
   std::vector<std::size_t> offsets, fill;  ///< cluster c's points: [offsets[c], offsets[c + 1])
   std::vector<Vec2> cluster_points;
   std::vector<int> merged_into;
-  std::vector<int> overhang;  ///< split_overhangs' scratch: two per cluster
+  OverhangScratch overhang;  ///< split_overhangs'
   std::vector<Vec2> merged_points;
   std::vector<ClusterMeasurement> measurements;  ///< what the tracker gets (chains of walls expanded)
   std::vector<double> ranges;                    ///< the reading without its ground returns
@@ -43,7 +43,7 @@ struct PerceptionScratch {
     fill.reserve(rays);
     cluster_points.reserve(rays);
     merged_into.reserve(rays);
-    overhang.reserve(2 * rays);
+    overhang.reserve(rays);
     merged_points.reserve(rays);
     measurements.reserve(rays);
     ranges.reserve(rays);

@@ -5,6 +5,7 @@
 // adaptive breakpoint gap. Nothing but ranges and the fan's geometry is used.
 
 #include <algorithm>
+#include <cstdint>
 #include <span>
 #include <vector>
 
@@ -48,10 +49,18 @@ int segment_scan(const RayFan& fan, std::span<const double> ranges, std::span<co
 /// passes beneath), those with no hit of any cluster within that gap of their
 /// distance on the far side of level in the column, nor a nearest-level hit
 /// of the next columns within the gap that joins neighbouring hits. Only an
-/// overhang that spans three columns or more is split off. `tilt` and
-/// `scratch` are scratch (per cluster).
+/// overhang that spans three columns or more is split off.
+struct OverhangScratch {
+  std::vector<double> tilt;         ///< per cluster, the |elevation| of its ring nearest level
+  std::vector<int> columns;         ///< per cluster, its overhang's columns, then 1 + the last one, then its label
+  std::vector<double> reach;        ///< per ray, the hit's horizontal distance
+  std::vector<std::uint8_t> marked; ///< per ray, an overhang hit
+  void reserve(std::size_t rays) {
+    tilt.reserve(rays), columns.reserve(2 * rays), reach.reserve(rays), marked.reserve(rays);
+  }
+};
 int split_overhangs(const RayFan& fan, std::span<const double> ranges, std::span<const Vec3> points,
                     const Vec3& origin, const SegmentationParams& params, int clusters, std::vector<int>& labels,
-                    std::vector<double>& tilt, std::vector<int>& scratch);
+                    OverhangScratch& scratch);
 
 }  // namespace starling
