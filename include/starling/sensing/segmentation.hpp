@@ -39,6 +39,17 @@ class BreakpointGap {
 int segment_scan(const RayFan& fan, std::span<const double> ranges, std::span<const Vec3> points,
                  const SegmentationParams& params, std::vector<int>& labels);
 
+/// Scratch of split_overhangs, kept so that a step does not allocate.
+struct OverhangScratch {
+  std::vector<double> tilt;         ///< per cluster, the |elevation| of its ring nearest level
+  std::vector<int> columns;         ///< per cluster, its overhang's columns, then 1 + the last one, then its label
+  std::vector<double> reach;        ///< per ray, the hit's horizontal distance
+  std::vector<std::uint8_t> marked; ///< per ray, an overhang hit
+  void reserve(std::size_t rays) {
+    tilt.reserve(rays), columns.reserve(2 * rays), reach.reserve(rays), marked.reserve(rays);
+  }
+};
+
 /// Splits each cluster's overhang into a cluster of its own, numbered from
 /// `clusters` on; returns the new count. Perception reads a cluster's shape
 /// from its ring nearest level, so an obstacle above or below the UAV that
@@ -50,15 +61,6 @@ int segment_scan(const RayFan& fan, std::span<const double> ranges, std::span<co
 /// distance on the far side of level in the column, nor a nearest-level hit
 /// of the next columns within the gap that joins neighbouring hits. Only an
 /// overhang that spans three columns or more is split off.
-struct OverhangScratch {
-  std::vector<double> tilt;         ///< per cluster, the |elevation| of its ring nearest level
-  std::vector<int> columns;         ///< per cluster, its overhang's columns, then 1 + the last one, then its label
-  std::vector<double> reach;        ///< per ray, the hit's horizontal distance
-  std::vector<std::uint8_t> marked; ///< per ray, an overhang hit
-  void reserve(std::size_t rays) {
-    tilt.reserve(rays), columns.reserve(2 * rays), reach.reserve(rays), marked.reserve(rays);
-  }
-};
 int split_overhangs(const RayFan& fan, std::span<const double> ranges, std::span<const Vec3> points,
                     const Vec3& origin, const SegmentationParams& params, int clusters, std::vector<int>& labels,
                     OverhangScratch& scratch);
